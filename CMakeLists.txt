@@ -1,0 +1,50 @@
+cmake_minimum_required(VERSION 3.20)
+project(ballast VERSION 0.1 LANGUAGES C CXX)
+
+set(CMAKE_CXX_STANDARD 20)
+set(CMAKE_CXX_STANDARD_REQUIRED ON)
+set(CMAKE_CXX_EXTENSIONS OFF)
+if(NOT CMAKE_BUILD_TYPE)
+  set(CMAKE_BUILD_TYPE Release CACHE STRING "Build type" FORCE)
+endif()
+
+option(BALLAST_NATIVE "Compile for the host CPU (-march=native)" ON)
+option(BALLAST_SANITIZE "Build with AddressSanitizer + UndefinedBehaviorSanitizer" OFF)
+option(BALLAST_TESTS "Build the test suite" ON)
+option(BALLAST_BENCH "Build the benchmarks" ON)
+
+add_compile_options(-Wall -Wextra -Wpedantic)
+if(BALLAST_NATIVE AND NOT BALLAST_SANITIZE)
+  add_compile_options(-march=native)
+endif()
+if(BALLAST_SANITIZE)
+  add_compile_options(-fsanitize=address,undefined -fno-omit-frame-pointer -fno-sanitize-recover=all)
+  add_link_options(-fsanitize=address,undefined)
+endif()
+
+# --- dependencies: Debian 12 packages and their CMake config files (README explains each) ---
+find_package(OpenMP REQUIRED)
+find_package(Eigen3 3.4 CONFIG REQUIRED)
+find_package(HDF5 REQUIRED COMPONENTS C)
+find_package(tomlplusplus CONFIG REQUIRED)
+find_package(CLI11 CONFIG REQUIRED)
+find_package(nlohmann_json CONFIG REQUIRED)
+# Debian 12's libvtk9-dev conflicts with python3-paraview (pvpython); paraview-dev ships the
+# VTK 9 that ParaView itself reads with, with its CMake config, so we build against that one.
+find_package(VTK 9 CONFIG REQUIRED COMPONENTS IOXML CommonDataModel CommonCore
+  PATHS /usr/lib/${CMAKE_LIBRARY_ARCHITECTURE}/cmake/paraview-5.11/vtk
+        /usr/lib/x86_64-linux-gnu/cmake/paraview-5.11/vtk)
+
+add_subdirectory(lbm)
+add_subdirectory(dem)
+add_subdirectory(coupling)
+add_subdirectory(app)
+
+if(BALLAST_TESTS)
+  enable_testing()
+  find_package(GTest CONFIG REQUIRED)
+  add_subdirectory(tests)
+endif()
+if(BALLAST_BENCH)
+  add_subdirectory(bench)
+endif()

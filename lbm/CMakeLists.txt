@@ -1,0 +1,10 @@
+# ballast_lbm: lattice Boltzmann fluid on one block. Public API: lbm/Fluid.h, lbm/units/UnitConverter.h.
+add_library(ballast_lbm STATIC
+  Fluid.cpp
+  geometry/Voxelize.cpp
+  instances/FluidD3Q19_double.cpp
+  instances/FluidD3Q19_float.cpp
+  instances/FluidD3Q27_double.cpp
+  instances/FluidD3Q27_float.cpp)
+target_include_directories(ballast_lbm PUBLIC ${PROJECT_SOURCE_DIR})
+target_link_libraries(ballast_lbm PUBLIC OpenMP::OpenMP_CXX)

@@ -1,0 +1,30 @@
+#include "lbm/Fluid.h"
+
+#include <stdexcept>
+
+namespace ballast::lbm {
+
+std::unique_ptr<Fluid> makeFluidD3Q19_double(const FluidModel&, const Geometry&, const Block&);
+std::unique_ptr<Fluid> makeFluidD3Q19_float(const FluidModel&, const Geometry&, const Block&);
+std::unique_ptr<Fluid> makeFluidD3Q27_double(const FluidModel&, const Geometry&, const Block&);
+std::unique_ptr<Fluid> makeFluidD3Q27_float(const FluidModel&, const Geometry&, const Block&);
+
+std::unique_ptr<Fluid> makeFluid(const FluidModel& m, const Geometry& g, const Block& b) {
+  const bool single = m.precision == Precision::Single;
+  if (m.lattice == LatticeKind::D3Q19) return single ? makeFluidD3Q19_float(m, g, b) : makeFluidD3Q19_double(m, g, b);
+  return single ? makeFluidD3Q27_float(m, g, b) : makeFluidD3Q27_double(m, g, b);
+}
+
+std::string FluidModel::describe() const {
+  std::string s = lattice == LatticeKind::D3Q19 ? "D3Q19" : "D3Q27";
+  s += collision == CollisionKind::BGK ? " BGK" : collision == CollisionKind::TRT ? " TRT" : " regularized";
+  s += precision == Precision::Double ? " double" : " single";
+  s += powerLaw ? ", power-law viscosity" : ", Newtonian";
+  if (les) s += " + Smagorinsky LES";
+  if (forceField) s += ", per-cell Guo forcing";
+  else if (bodyForce[0] != 0.0 || bodyForce[1] != 0.0 || bodyForce[2] != 0.0) s += ", uniform Guo forcing";
+  s += wallScheme == WallScheme::Bouzidi ? ", Bouzidi curved walls" : ", staircase walls";
+  return s;
+}
+
+}  // namespace ballast::lbm

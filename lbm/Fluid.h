@@ -1,0 +1,107 @@
+#pragma once
+// Public API of the lattice Boltzmann library. Everything here is in lattice units (dx = dt = 1);
+// converting from a scene's physical units is the caller's job (see lbm/units/UnitConverter.h).
+//
+// A Fluid owns one block: populations (two lattices), cell flags, boundary links, and the
+// per-cell shear-rate state of a power-law fluid. The model (lattice, collision operator,
+// rheology, turbulence closure, forcing, precision) is chosen at run time once, in makeFluid,
+// which instantiates the matching compile-time kernel: physics a scene switches off is absent.
+#include <array>
+#include <cstdint>
+#include <functional>
+#include <memory>
+#include <optional>
+#include <string>
+
+#include "lbm/boundary/BoundaryLinks.h"
+#include "lbm/boundary/NoSlipWall.h"
+#include "lbm/geometry/Geometry.h"
+#include "lbm/grid/Block.h"
+#include "lbm/grid/CellFlags.h"
+
+namespace ballast::lbm {
+
+enum class LatticeKind { D3Q19, D3Q27 };
+enum class CollisionKind { BGK, TRT, Regularized };
+enum class Precision { Double, Single };
+
+struct FluidModel {
+  LatticeKind lattice = LatticeKind::D3Q19;
+  CollisionKind collision = CollisionKind::TRT;
+  Precision precision = Precision::Double;
+  double trtMagic = 3.0 / 16.0;
+  // Rheology, lattice units. Newtonian unless powerLaw is set.
+  double nu = 1.0 / 6.0;
+  bool powerLaw = false;
+  double powerLawK = 0.0;   // K / rho * dt^(2-n) / dx^2
+  double powerLawN = 1.0;
+  double nuMin = 0.0;       // floor
+  double nuMax = 0.0;       // cap
+  // Smagorinsky LES.
+  bool les = false;
+  double smagorinsky = 0.17;
+  // Boundaries.
+  WallScheme wallScheme = WallScheme::Staircase;
+  double rhoOutlet = 1.0;
+  double rhoInlet = 1.0;
+  // Forcing: uniform body force density (lattice units), and optionally a per-cell field.
+  std::array<double, 3> bodyForce{0.0, 0.0, 0.0};
+  bool forceField = false;
+
+  std::string describe() const;  // e.g. "D3Q19 trt double, power-law + Smagorinsky, Guo forcing"
+};
+
+// Macroscopic state of one cell as the last step's collision saw it.
+struct CellState {
+  double rho = 0.0;
+  std::array<double, 3> u{0.0, 0.0, 0.0};
+  double gammaDot = 0.0;  // shear rate
+  double nu = 0.0;        // apparent + eddy viscosity
+  double tau = 0.0;
+};
+
+struct Instability {
+  std::array<int, 3> cell;  // global coordinates
+  std::string quantity;     // "density" or "velocity"
+  double value;
+};
+
+class Fluid {
+ public:
+  virtual ~Fluid() = default;
+
+  virtual const FluidModel& model() const = 0;
+  virtual const Block& block() const = 0;
+  virtual const CellFlags& flags() const = 0;
+  virtual const BoundaryLinks& links() const = 0;
+
+  // Equilibrium initial state from a function of global cell coordinates.
+  using InitialState = std::function<void(std::array<int, 3> g, double& rho, std::array<double, 3>& u)>;
+  virtual void initialize(const InitialState& init) = 0;
+
+  // One time step: ghosts, boundary sweeps, fused stream-collide, swap.
+  virtual void step() = 0;
+  virtual std::int64_t steps() const = 0;
+
+  virtual void setInletVelocity(std::array<double, 3> u) = 0;
+  // Per-cell force density arrays (x, y, z; cell index as Block::index), when model().forceField.
+  virtual double* forceField(int axis) = 0;
+
+  virtual CellState cell(std::size_t index) const = 0;
+  // Mass flux sum(rho u_z) through the interior plane z (local index).
+  virtual double massFluxZ(int z) const = 0;
+  virtual double totalMass() const = 0;
+  // First cell whose density leaves [rhoMin, rhoMax], or whose |u| exceeds uMax, or is NaN.
+  virtual std::optional<Instability> findInstability(double rhoMin, double rhoMax, double uMax) const = 0;
+
+  // Raw state for checkpoints: populations of the current lattice and the shear-rate state.
+  virtual std::vector<double> saveState() const = 0;
+  virtual void loadState(const std::vector<double>& state, std::int64_t steps) = 0;
+
+  // Bytes moved per fluid cell update (the roofline's denominator).
+  virtual double bytesPerCellUpdate() const = 0;
+};
+
+std::unique_ptr<Fluid> makeFluid(const FluidModel& model, const Geometry& geometry, const Block& block);
+
+}  // namespace ballast::lbm

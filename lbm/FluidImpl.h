@@ -1,0 +1,187 @@
+#pragma once
+// The compile-time fluid behind the Fluid interface. Only makeFluid (lbm/Fluid.cpp) and the
+// coupling's moving-boundary code, which needs typed access to populations, include this.
+#include <cmath>
+#include <cstring>
+#include <stdexcept>
+#include <utility>
+
+#include "lbm/Fluid.h"
+#include "lbm/boundary/NoSlipWall.h"
+#include "lbm/boundary/Periodic.h"
+#include "lbm/boundary/PressureOutlet.h"
+#include "lbm/boundary/VelocityInlet.h"
+#include "lbm/geometry/Voxelize.h"
+#include "lbm/grid/PdfField.h"
+#include "lbm/kernel/StreamCollide.h"
+
+namespace ballast::lbm {
+
+template <class L, class T, class Collision, class Relaxation, class Forcing>
+class FluidImpl final : public Fluid {
+ public:
+  using Kernel = StreamCollide<L, T, Collision, Relaxation, Forcing>;
+
+  FluidImpl(const FluidModel& m, const Geometry& g, const Block& b, Kernel kernel)
+      : model_(m), block_(b), periodic_(g.periodic()), flags_(voxelize(b, g)),
+        links_(findBoundaryLinks<L>(b, flags_, g)), src_(b), dst_(b), kernel_(kernel) {
+    if constexpr (Relaxation::needsState) shear_.assign(b.cellCount(), 0.0);
+    if constexpr (std::is_same_v<Forcing, FieldForce>) {
+      for (auto& f : force_) f.assign(b.cellCount(), 0.0);
+      kernel_.forcing.fx = force_[0].data();
+      kernel_.forcing.fy = force_[1].data();
+      kernel_.forcing.fz = force_[2].data();
+    }
+  }
+
+  const FluidModel& model() const override { return model_; }
+  const Block& block() const override { return block_; }
+  const CellFlags& flags() const override { return flags_; }
+  const BoundaryLinks& links() const override { return links_; }
+
+  void initialize(const InitialState& init) override {
+    for (std::size_t i = 0; i < block_.cellCount(); ++i) {
+      auto c = block_.coords(i);
+      std::array<int, 3> g{c[0] + block_.origin[0], c[1] + block_.origin[1], c[2] + block_.origin[2]};
+      double rho = 1.0;
+      std::array<double, 3> u{0.0, 0.0, 0.0};
+      init(g, rho, u);
+      for (int q = 0; q < L::Q; ++q) src_(q, i) = dst_(q, i) = T(equilibrium<L>(q, rho, u[0], u[1], u[2]));
+    }
+    if constexpr (Relaxation::needsState) std::fill(shear_.begin(), shear_.end(), 0.0);
+    steps_ = 0;
+  }
+
+  void step() override {
+    applyPeriodic(block_, periodic_, src_);
+    applyNoSlipWall(block_, flags_, links_.wall, model_.wallScheme, src_);
+    applyVelocityInlet(block_, links_.inlet, inlet_.data(), model_.rhoInlet, src_);
+    applyPressureOutlet(block_, links_.outlet, model_.rhoOutlet, src_);
+    kernel_(block_, flags_, src_, dst_, shear_.data());
+    std::swap(src_, dst_);
+    ++steps_;
+  }
+  std::int64_t steps() const override { return steps_; }
+
+  void setInletVelocity(std::array<double, 3> u) override { inlet_ = u; }
+  double* forceField(int axis) override {
+    if constexpr (std::is_same_v<Forcing, FieldForce>) return force_[axis].data();
+    return nullptr;
+  }
+
+  // Re-collides the pre-collision populations of the last step (they are still in dst_, the
+  // lattice the last step read) without storing, so every derived quantity matches the kernel.
+  CellState cell(std::size_t i) const override {
+    const Offsets<L> off(block_);
+    double f[L::Q];
+    for (int q = 0; q < L::Q; ++q) f[q] = dst_(q, i - off.d[q]);
+    double rho = 0.0, j[3] = {0.0, 0.0, 0.0};
+    for (int q = 0; q < L::Q; ++q) {
+      rho += f[q];
+      for (int a = 0; a < 3; ++a) j[a] += L::c[q][a] * f[q];
+    }
+    double F[3];
+    kernel_.forcing.at(i, F);
+    CellState s;
+    s.rho = rho;
+    for (int a = 0; a < 3; ++a) s.u[a] = (j[a] + 0.5 * F[a]) / rho;
+    double feq[L::Q];
+    for (int q = 0; q < L::Q; ++q) feq[q] = equilibrium<L>(q, rho, s.u[0], s.u[1], s.u[2]);
+    const double u[3] = {s.u[0], s.u[1], s.u[2]};
+    const Sym3 Pi = withForcingCorrection(nonEquilibriumStress<L>(f, feq), u, F);
+    const double P = shearMeasure(Pi, rho);
+    const double guess = Relaxation::needsState ? shear_[i] : 0.0;
+    Relaxed r = kernel_.relaxation.solve(P, guess);
+    if (!Relaxation::shearDependent) r.gammaDot = P / r.tau;
+    s.tau = r.tau;
+    s.gammaDot = r.gammaDot;
+    s.nu = (r.tau - 0.5) / 3.0;
+    return s;
+  }
+
+  double massFluxZ(int z) const override {
+    double flux = 0.0;
+    for (int y = 0; y < block_.size[1]; ++y)
+      for (int x = 0; x < block_.size[0]; ++x) {
+        const std::size_t i = block_.index(x, y, z);
+        if (flags_[i] != CellType::Fluid) continue;
+        const CellState s = cell(i);
+        flux += s.rho * s.u[2];
+      }
+    return flux;
+  }
+
+  double totalMass() const override {
+    double m = 0.0;
+    for (int z = 0; z < block_.size[2]; ++z)
+      for (int y = 0; y < block_.size[1]; ++y)
+        for (int x = 0; x < block_.size[0]; ++x) {
+          const std::size_t i = block_.index(x, y, z);
+          if (flags_[i] != CellType::Fluid) continue;
+          for (int q = 0; q < L::Q; ++q) m += src_(q, i);
+        }
+    return m;
+  }
+
+  std::optional<Instability> findInstability(double rhoMin, double rhoMax, double uMax) const override {
+    for (int z = 0; z < block_.size[2]; ++z)
+      for (int y = 0; y < block_.size[1]; ++y)
+        for (int x = 0; x < block_.size[0]; ++x) {
+          const std::size_t i = block_.index(x, y, z);
+          if (flags_[i] != CellType::Fluid) continue;
+          double rho = 0.0, j[3] = {0.0, 0.0, 0.0};
+          for (int q = 0; q < L::Q; ++q) {
+            const double v = src_(q, i);
+            rho += v;
+            for (int a = 0; a < 3; ++a) j[a] += L::c[q][a] * v;
+          }
+          const std::array<int, 3> g{x + block_.origin[0], y + block_.origin[1], z + block_.origin[2]};
+          if (!std::isfinite(rho) || rho < rhoMin || rho > rhoMax) return Instability{g, "density", rho};
+          const double u = std::sqrt(j[0] * j[0] + j[1] * j[1] + j[2] * j[2]) / rho;
+          if (!std::isfinite(u) || u > uMax) return Instability{g, "velocity", u};
+        }
+    return std::nullopt;
+  }
+
+  std::vector<double> saveState() const override {
+    std::vector<double> s(src_.raw().begin(), src_.raw().end());
+    s.insert(s.end(), dst_.raw().begin(), dst_.raw().end());
+    s.insert(s.end(), shear_.begin(), shear_.end());
+    return s;
+  }
+
+  void loadState(const std::vector<double>& s, std::int64_t steps) override {
+    const std::size_t n = src_.raw().size();
+    if (s.size() != 2 * n + shear_.size())
+      throw std::runtime_error("checkpoint does not match this scene: " + std::to_string(s.size()) +
+                               " values, expected " + std::to_string(2 * n + shear_.size()));
+    for (std::size_t k = 0; k < n; ++k) src_.raw()[k] = T(s[k]);
+    for (std::size_t k = 0; k < n; ++k) dst_.raw()[k] = T(s[n + k]);
+    std::copy(s.begin() + std::ptrdiff_t(2 * n), s.end(), shear_.begin());
+    steps_ = steps;
+  }
+
+  double bytesPerCellUpdate() const override {
+    return 2.0 * L::Q * sizeof(T) + 1.0 + (Relaxation::needsState ? 16.0 : 0.0) +
+           (std::is_same_v<Forcing, FieldForce> ? 24.0 : 0.0);
+  }
+
+  // Typed access for moving boundaries in the coupling library.
+  PdfField<L, T>& populations() { return src_; }
+  const Kernel& kernel() const { return kernel_; }
+
+ private:
+  FluidModel model_;
+  Block block_;
+  std::array<bool, 3> periodic_;
+  CellFlags flags_;
+  BoundaryLinks links_;
+  PdfField<L, T> src_, dst_;
+  std::vector<double> shear_;
+  std::array<std::vector<double>, 3> force_;
+  Kernel kernel_;
+  std::array<double, 3> inlet_{0.0, 0.0, 0.0};
+  std::int64_t steps_ = 0;
+};
+
+}  // namespace ballast::lbm

@@ -1,0 +1,34 @@
+#pragma once
+// Boundary links: a fluid cell `cell` whose neighbour along c_q is not fluid. Boundary sweeps run
+// before stream-collide and write, into the neighbour's slot for direction opp(q), the value the
+// fluid cell will pull in the next step (the waLBerla pattern: the kernel itself never branches on
+// a neighbour). Each (neighbour, opp(q)) slot belongs to exactly one link, so sweeps are race-free.
+#include <cstdint>
+#include <vector>
+
+namespace ballast::lbm {
+
+struct WallLink {
+  std::uint32_t cell;  // fluid cell
+  std::uint8_t q;      // direction from the fluid cell into the wall
+  double delta;        // wall distance along c_q as a fraction of the link, (0, 1] (Bouzidi's q)
+};
+
+struct InletLink {
+  std::uint32_t cell;
+  std::uint8_t q;
+  double shape;  // inlet velocity at this link / mean inlet velocity (plug: 1)
+};
+
+struct OutletLink {
+  std::uint32_t cell;
+  std::uint8_t q;
+};
+
+struct BoundaryLinks {
+  std::vector<WallLink> wall;
+  std::vector<InletLink> inlet;
+  std::vector<OutletLink> outlet;
+};
+
+}  // namespace ballast::lbm

@@ -1,0 +1,17 @@
+#pragma once
+// Single-relaxation-time collision (Bhatnagar, Gross & Krook 1954; Qian et al. 1992) with Guo forcing.
+#include "lbm/collision/Stress.h"
+
+namespace ballast::lbm {
+
+template <class L>
+struct BGK {
+  static constexpr const char* name = "bgk";
+  static constexpr bool needsStress = false;
+  void collide(double f[], const double feq[], const double S[], double tau, const Sym3&) const {
+    const double omega = 1.0 / tau, keep = 1.0 - 0.5 * omega;
+    for (int q = 0; q < L::Q; ++q) f[q] += -omega * (f[q] - feq[q]) + keep * S[q];
+  }
+};
+
+}  // namespace ballast::lbm

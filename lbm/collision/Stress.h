@@ -1,0 +1,37 @@
+#pragma once
+// Second-order tensors in the order xx, yy, zz, xy, xz, yz, and the non-equilibrium stress
+// Pi = sum_q c_q c_q (f_q - f_eq_q), and its Guo-forcing correction (Krueger et al. 2017, Sec. 6.5).
+#include <cmath>
+
+namespace ballast::lbm {
+
+struct Sym3 {
+  double xx = 0, yy = 0, zz = 0, xy = 0, xz = 0, yz = 0;
+  double contract() const { return xx * xx + yy * yy + zz * zz + 2.0 * (xy * xy + xz * xz + yz * yz); }
+};
+
+template <class L>
+inline Sym3 nonEquilibriumStress(const double f[], const double feq[]) {
+  Sym3 P;
+  for (int q = 0; q < L::Q; ++q) {
+    const double d = f[q] - feq[q];
+    const int cx = L::c[q][0], cy = L::c[q][1], cz = L::c[q][2];
+    P.xx += cx * cx * d; P.yy += cy * cy * d; P.zz += cz * cz * d;
+    P.xy += cx * cy * d; P.xz += cx * cz * d; P.yz += cy * cz * d;
+  }
+  return P;
+}
+
+// Adds (F u + u F)/2: with Guo forcing this is the part of the first-order stress that f - f_eq misses.
+inline Sym3 withForcingCorrection(Sym3 P, const double u[3], const double F[3]) {
+  P.xx += F[0] * u[0]; P.yy += F[1] * u[1]; P.zz += F[2] * u[2];
+  P.xy += 0.5 * (F[0] * u[1] + F[1] * u[0]);
+  P.xz += 0.5 * (F[0] * u[2] + F[2] * u[0]);
+  P.yz += 0.5 * (F[1] * u[2] + F[2] * u[1]);
+  return P;
+}
+
+// P = sqrt(2 Pi:Pi) / (2 rho cs2); the shear rate is then gammaDot = P / tau.
+inline double shearMeasure(const Sym3& Pi, double rho) { return std::sqrt(2.0 * Pi.contract()) * 1.5 / rho; }
+
+}  // namespace ballast::lbm

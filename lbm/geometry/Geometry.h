@@ -1,0 +1,26 @@
+#pragma once
+// What a scene's fluid domain looks like, in global lattice coordinates (cell centres at i + 1/2).
+// The grid asks a geometry to classify cells and, for curved walls, where a link meets the wall.
+#include <array>
+
+#include "lbm/grid/CellFlags.h"
+
+namespace ballast::lbm {
+
+enum class InletProfile { Plug, Developed };
+
+class Geometry {
+ public:
+  virtual ~Geometry() = default;
+  // Global cell count per axis and which axes are periodic.
+  virtual std::array<int, 3> cells() const = 0;
+  virtual std::array<bool, 3> periodic() const = 0;
+  // Type of the cell at global coordinates g (g may lie one cell outside on non-periodic axes).
+  virtual CellType classify(std::array<int, 3> g) const = 0;
+  // Fraction (0, 1] of the link from fluid cell g along c where the wall lies (0.5: staircase).
+  virtual double wallFraction(std::array<int, 3> /*g*/, const int /*c*/[3]) const { return 0.5; }
+  // Inlet velocity at the inlet cell g relative to the mean, before normalisation.
+  virtual double inletShape(std::array<int, 3> /*g*/) const { return 1.0; }
+};
+
+}  // namespace ballast::lbm

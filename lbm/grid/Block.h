@@ -1,0 +1,44 @@
+#pragma once
+// A block is a box of interior cells surrounded by one ghost layer. Several blocks (one per MPI
+// rank, later) tile the global domain; `origin` is the global coordinate of interior cell (0,0,0).
+// Kernels only ever see one block, so a domain decomposition adds blocks, not kernel code.
+#include <array>
+#include <cstddef>
+#include <cstdint>
+
+namespace ballast::lbm {
+
+struct Block {
+  static constexpr int ghost = 1;  // enough for D3Q19/D3Q27 (|c| <= 1 per axis)
+
+  std::array<int, 3> size{};    // interior cells per axis
+  std::array<int, 3> origin{};  // global index of interior cell (0,0,0)
+
+  Block() = default;
+  Block(std::array<int, 3> n, std::array<int, 3> o = {0, 0, 0}) : size(n), origin(o) {}
+
+  // Allocated extent including ghosts; x runs fastest.
+  int sx() const { return size[0] + 2 * ghost; }
+  int sy() const { return size[1] + 2 * ghost; }
+  int sz() const { return size[2] + 2 * ghost; }
+  std::size_t cellCount() const { return std::size_t(sx()) * sy() * sz(); }
+  std::size_t interiorCount() const { return std::size_t(size[0]) * size[1] * size[2]; }
+
+  // Local coordinates run from -1 (ghost) to size (ghost).
+  std::size_t index(int x, int y, int z) const {
+    return (std::size_t(z + ghost) * sy() + (y + ghost)) * sx() + (x + ghost);
+  }
+  std::array<int, 3> coords(std::size_t i) const {
+    const int x = int(i % sx()), y = int((i / sx()) % sy()), z = int(i / (std::size_t(sx()) * sy()));
+    return {x - ghost, y - ghost, z - ghost};
+  }
+  // Signed index offset of the neighbour along integer velocity c.
+  std::ptrdiff_t offset(const int c[3]) const {
+    return c[0] + std::ptrdiff_t(c[1]) * sx() + std::ptrdiff_t(c[2]) * sx() * sy();
+  }
+  bool isInterior(int x, int y, int z) const {
+    return x >= 0 && y >= 0 && z >= 0 && x < size[0] && y < size[1] && z < size[2];
+  }
+};
+
+}  // namespace ballast::lbm

@@ -1,0 +1,8 @@
+#include "lbm/FluidDispatch.h"
+#include "lbm/lattice/D3Q27.h"
+
+namespace ballast::lbm {
+std::unique_ptr<Fluid> makeFluidD3Q27_double(const FluidModel& m, const Geometry& g, const Block& b) {
+  return makeFluidFor<D3Q27, double>(m, g, b);
+}
+}  // namespace ballast::lbm
