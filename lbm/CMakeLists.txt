@@ -1,10 +1,13 @@
-# ballast_lbm: lattice Boltzmann fluid on one block. Public API: lbm/Fluid.h, lbm/units/UnitConverter.h.
+# ballast_lbm: lattice Boltzmann fluid on one block. Public API: lbm/Fluid.h (model, stepping,
+# sampling, checkpoint state), lbm/units/UnitConverter.h, lbm/inlet/InletLaw.h, lbm/io/FluidVtk.h.
 add_library(ballast_lbm STATIC
   Fluid.cpp
   geometry/Voxelize.cpp
+  inlet/InletLaw.cpp
+  io/FluidVtk.cpp
   instances/FluidD3Q19_double.cpp
   instances/FluidD3Q19_float.cpp
   instances/FluidD3Q27_double.cpp
   instances/FluidD3Q27_float.cpp)
 target_include_directories(ballast_lbm PUBLIC ${PROJECT_SOURCE_DIR})
-target_link_libraries(ballast_lbm PUBLIC OpenMP::OpenMP_CXX)
+target_link_libraries(ballast_lbm PUBLIC OpenMP::OpenMP_CXX VTK::CommonDataModel VTK::CommonCore)

@@ -1,0 +1,123 @@
+// ballast: command-line front end. `ballast run CASE.toml`, `ballast check CASE.toml`.
+#include <CLI/CLI.hpp>
+
+#include <chrono>
+#include <cstdio>
+#include <filesystem>
+#include <iostream>
+
+#include "coupling/output/AtomicFile.h"
+#include "coupling/output/Checkpoint.h"
+#include "coupling/run/Simulation.h"
+#include "coupling/scene/CaseReader.h"
+#include "coupling/scene/Derived.h"
+#include "coupling/scene/Scene.h"
+#include "lbm/geometry/Box.h"
+
+using namespace ballast;
+namespace fs = std::filesystem;
+
+namespace {
+
+// Measured speed of this model on this machine: a 32^3 periodic box, a few steps.
+double probeMlups(const lbm::FluidModel& model) {
+  lbm::Box box({32, 32, 32}, {true, true, true});
+  auto fluid = lbm::makeFluid(model, box, lbm::Block({32, 32, 32}));
+  fluid->initialize([](std::array<int, 3>, double& rho, std::array<double, 3>& u) { rho = 1.0; u = {0.01, 0, 0}; });
+  fluid->step();
+  const auto t0 = std::chrono::steady_clock::now();
+  const int steps = 10;
+  for (int s = 0; s < steps; ++s) fluid->step();
+  const double sec = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+  return 32.0 * 32 * 32 * steps / sec / 1e6;
+}
+
+int check(const coupling::Scene& s) {
+  const coupling::Derived d = coupling::derive(s);
+  const auto& n = d.cells;
+  std::printf("scene            %s\n", s.name.c_str());
+  std::printf("model            %s\n", d.model.describe().c_str());
+  std::printf("dx               %.6g m\n", d.units.dx);
+  std::printf("dt               %.6g s%s\n", d.units.dt, s.dt_s > 0 ? "" : " (from lattice.target_mach)");
+  std::printf("grid             %d x %d x %d = %.4g cells\n", n[0], n[1], n[2], double(n[0]) * n[1] * n[2]);
+  std::printf("steps            %lld to t = %.6g s\n", d.steps, s.endTime_s);
+  std::printf("inlet            %s\n", s.inlet.describe().c_str());
+  std::printf("max Mach         %.4f (lattice velocity %.4f; limit %.3f)\n", d.mach, d.uMaxLattice, s.maxMach);
+  if (d.model.powerLaw) {
+    std::printf("viscosity        power law K = %g Pa s^n, n = %g, floor %g Pa s (above %.4g 1/s), cap %g Pa s (below %.4g 1/s)\n",
+                s.fluid.K_Pa_sn, s.fluid.n, s.fluid.floor_Pa_s, d.gammaFloor_1_s, s.fluid.cap_Pa_s, d.gammaCap_1_s);
+    std::printf("lattice nu       %.6g (floor) .. %.6g (cap)\n", d.model.nuMin, d.model.nuMax);
+    std::printf("tau              %.6f (floor) .. %.6f (cap)\n", d.tauFloor, d.tauCap);
+  } else {
+    std::printf("lattice nu       %.6g\n", d.model.nu);
+    std::printf("tau              %.6f\n", d.tauNewtonian);
+  }
+  if (d.model.les) std::printf("LES              Smagorinsky Cs = %.3g (adds to tau where sheared)\n", d.model.smagorinsky);
+  std::printf("tau limit        %.6f for this operator\n", d.tauLimit);
+  std::printf("memory           %.1f MiB (%.0f B per cell)\n", d.memoryBytes / 1048576.0, d.bytesPerCell);
+  const double mlups = probeMlups(d.model);
+  const double fluidFraction = s.domain.pipe ? 3.14159265 / 4.0 * std::pow(2 * d.pipeRadiusCells, 2) / (double(n[0]) * n[1]) : 1.0;
+  const double updates = double(n[0]) * n[1] * n[2] * fluidFraction * double(d.steps);
+  std::printf("run time         ~%.3g s (%.3g fluid cell updates at %.1f MLUPS measured here on a 32^3 probe)\n",
+              updates / (mlups * 1e6), updates, mlups);
+  for (const auto& w : d.warnings) std::printf("warning          %s\n", w.c_str());
+  return 0;
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  CLI::App app{"ballast: pick-up velocity of coarse ballast in vertical slurry pipes (LBM + DEM)"};
+  app.require_subcommand(1);
+  std::string casePath, outDir = "out", restartDir;
+  std::vector<std::string> overrides;
+  bool quiet = false;
+
+  auto* run = app.add_subcommand("run", "run a scene");
+  run->add_option("case", casePath, "case file (TOML)");
+  run->add_option("--set", overrides, "override a key: section.key=value (repeatable)");
+  run->add_option("--out", outDir, "output folder (default: out)");
+  run->add_option("--restart", restartDir, "continue the run in this folder from its checkpoint.h5");
+  run->add_flag("-q,--quiet", quiet, "no progress line");
+
+  auto* chk = app.add_subcommand("check", "validate a scene and print what it derives");
+  chk->add_option("case", casePath, "case file (TOML)")->required();
+  chk->add_option("--set", overrides, "override a key: section.key=value (repeatable)");
+
+  CLI11_PARSE(app, argc, argv);
+  try {
+    if (chk->parsed()) {
+      auto reader = coupling::CaseReader::fromFile(casePath, overrides);
+      return check(coupling::readScene(reader));
+    }
+    coupling::RunOptions opt;
+    opt.quiet = quiet;
+    coupling::Scene scene;
+    if (!restartDir.empty()) {
+      opt.out = restartDir;
+      opt.restart = true;
+      const auto cp = coupling::readCheckpoint(fs::path(restartDir) / "checkpoint.h5");
+      auto reader = coupling::CaseReader::fromString(cp.sceneToml, overrides, restartDir + "/checkpoint.h5");
+      scene = coupling::readScene(reader);
+    } else {
+      if (casePath.empty()) throw coupling::CaseError("run needs a case file (or --restart DIR)");
+      opt.out = outDir;
+      auto reader = coupling::CaseReader::fromFile(casePath, overrides);
+      scene = coupling::readScene(reader);
+    }
+    coupling::Simulation sim(std::move(scene), opt);
+    const auto r = sim.run();
+    if (r.exitCode != 0) std::fprintf(stderr, "ballast: %s\n", r.message.c_str());
+    else if (!quiet) std::printf("done: %s/summary.json\n", opt.out.string().c_str());
+    return r.exitCode;
+  } catch (const coupling::CaseError& e) {
+    std::fprintf(stderr, "ballast: error: %s\n", e.what());
+    return 2;
+  } catch (const coupling::OutputError& e) {
+    std::fprintf(stderr, "ballast: output error: %s\n", e.what());
+    return 4;
+  } catch (const std::exception& e) {
+    std::fprintf(stderr, "ballast: error: %s\n", e.what());
+    return 1;
+  }
+}

@@ -1,0 +1,67 @@
+#pragma once
+// Runs a scene: the time loop with its inlet law, health checks, time series, VTK output,
+// checkpoints, progress line and the final summary.json. Exit codes: 0 done, 3 unstable,
+// 4 output error (bad input is refused before a Simulation exists).
+#include <chrono>
+#include <filesystem>
+#include <memory>
+#include <optional>
+#include <string>
+
+#include "coupling/output/SeriesTable.h"
+#include "coupling/output/VtkSeries.h"
+#include "coupling/scene/Derived.h"
+#include "coupling/scene/Scene.h"
+#include "lbm/Fluid.h"
+
+namespace ballast::coupling {
+
+struct RunOptions {
+  std::filesystem::path out = "out";
+  bool quiet = false;
+  bool restart = false;  // continue from out/checkpoint.h5
+};
+
+struct RunResult {
+  int exitCode = 0;
+  std::string status;   // "completed", "unstable"
+  std::string message;
+};
+
+class Simulation {
+ public:
+  Simulation(Scene scene, RunOptions options);
+  RunResult run();
+
+  const lbm::Fluid& fluid() const { return *fluid_; }
+  const Derived& derived() const { return derived_; }
+  const SeriesTable& series() const { return series_; }
+
+ private:
+  double time() const { return double(fluid_->steps()) * derived_.units.dt; }
+  void applyInlet();
+  void sample();
+  void writeVtk();
+  void writeCheckpoint();
+  void restartFromCheckpoint();
+  void progress(bool final);
+  void writeSummary(const RunResult& r);
+  std::optional<std::string> checkHealth();
+  static std::int64_t interval(double every_s, double dt);
+
+  Scene scene_;
+  Derived derived_;
+  RunOptions options_;
+  std::unique_ptr<lbm::Geometry> geometry_;
+  std::unique_ptr<lbm::Fluid> fluid_;
+  SeriesTable series_;
+  VtkSeries pvd_;
+  std::size_t fluidCells_ = 0;
+  double stepSeconds_ = 0.0;
+  std::int64_t stepsThisRun_ = 0;
+  std::int64_t seriesInterval_ = 1, vtkInterval_ = 0, checkpointInterval_ = 0;  // steps; 0 = never
+  std::chrono::steady_clock::time_point start_, lastProgress_, lastFlush_;
+  std::int64_t lastCheckpointStep_ = -1;
+};
+
+}  // namespace ballast::coupling

@@ -1,0 +1,126 @@
+#include "coupling/scene/Derived.h"
+
+#include <algorithm>
+#include <cmath>
+#include <sstream>
+
+#include "lbm/geometry/Box.h"
+#include "lbm/geometry/Pipe.h"
+
+namespace ballast::coupling {
+
+namespace {
+std::string fmt(double v, int precision = 6) {
+  std::ostringstream s;
+  s.precision(precision);
+  s << v;
+  return s.str();
+}
+
+double peakProfile(const Scene& s) {
+  if (s.profile == lbm::InletProfile::Plug) return 1.0;
+  const double n = s.fluid.powerLaw ? s.fluid.n : 1.0;
+  return (3.0 * n + 1.0) / (n + 1.0);
+}
+}  // namespace
+
+double tauStabilityLimit(lbm::CollisionKind op, bool les) {
+  // Preliminary limits from the stability runs of docs/stability.md (paper pipe, slurry, 20k steps).
+  switch (op) {
+    case lbm::CollisionKind::BGK: return les ? 0.5005 : 0.51;
+    case lbm::CollisionKind::TRT: return les ? 0.5001 : 0.505;
+    case lbm::CollisionKind::Regularized: return les ? 0.50001 : 0.5001;
+  }
+  return 0.51;
+}
+
+Derived derive(const Scene& s) {
+  Derived d;
+  const double dx = s.dx_m;
+  const double uMax = std::max(std::abs(s.inlet.maximum(s.endTime_s)) * peakProfile(s), 1e-12);
+  const double dt = s.dt_s > 0.0 ? s.dt_s : s.targetMach / std::sqrt(3.0) * dx / uMax;
+  d.units = {dx, dt, s.fluid.density_kg_m3};
+  d.steps = (long long)std::ceil(s.endTime_s / dt - 1e-9);
+  if (s.domain.pipe) {
+    const int nxy = int(std::ceil(s.domain.diameter_m / dx - 1e-9)) + 2;
+    d.cells = {nxy, nxy, std::max(1, int(std::lround(s.domain.height_m / dx)))};
+    d.pipeRadiusCells = 0.5 * s.domain.diameter_m / dx;
+  } else {
+    for (int a = 0; a < 3; ++a) d.cells[a] = std::max(1, int(std::lround(s.domain.box_m[a] / dx)));
+  }
+  const long long total = (long long)d.cells[0] * d.cells[1] * d.cells[2];
+  if (total > 2000000000LL)
+    throw CaseError("lattice.dx_m = " + fmt(dx) + " gives " + std::to_string(total) +
+                    " cells, more than one block can index (2e9): use a coarser dx");
+
+  lbm::FluidModel m = s.model;
+  m.wallScheme = s.domain.wall;
+  const double rho = s.fluid.density_kg_m3;
+  if (s.fluid.powerLaw) {
+    m.powerLaw = true;
+    m.powerLawK = d.units.powerLawConsistency(s.fluid.K_Pa_sn, s.fluid.n);
+    m.powerLawN = s.fluid.n;
+    m.nuMin = d.units.viscosity(s.fluid.floor_Pa_s / rho);
+    m.nuMax = d.units.viscosity(s.fluid.cap_Pa_s / rho);
+    d.tauFloor = lbm::UnitConverter::tau(m.nuMin);
+    d.tauCap = lbm::UnitConverter::tau(m.nuMax);
+    d.tauMin = std::min(d.tauFloor, d.tauCap);
+    d.tauMax = std::max(d.tauFloor, d.tauCap);
+    // tau = K gammaDot^n  ->  gammaDot at which mu = K gammaDot^(n-1) reaches floor or cap
+    d.gammaFloor_1_s = std::pow(s.fluid.floor_Pa_s / s.fluid.K_Pa_sn, 1.0 / (s.fluid.n - 1.0));
+    d.gammaCap_1_s = std::pow(s.fluid.cap_Pa_s / s.fluid.K_Pa_sn, 1.0 / (s.fluid.n - 1.0));
+  } else {
+    m.nu = d.units.viscosity(s.fluid.viscosity_Pa_s / rho);
+    d.tauNewtonian = d.tauMin = d.tauMax = lbm::UnitConverter::tau(m.nu);
+  }
+  for (int a = 0; a < 3; ++a) m.bodyForce[a] = d.units.forceDensity(s.domain.bodyForce_N_m3[a]);
+  m.rhoOutlet = 1.0 + 3.0 * s.outletPressure_Pa / (rho * std::pow(dx / dt, 2));
+  d.model = m;
+
+  d.uMaxLattice = d.units.velocity(uMax);
+  d.mach = d.uMaxLattice * std::sqrt(3.0);
+  if (d.mach > s.maxMach) {
+    const double dtOk = dt * s.maxMach / d.mach;
+    throw CaseError("Mach number " + fmt(d.mach, 3) + " at the peak inlet velocity " + fmt(uMax, 4) +
+                    " m/s exceeds lattice.max_mach = " + fmt(s.maxMach, 3) + ": use lattice.dt_s <= " + fmt(dtOk, 4) +
+                    " s (or a coarser lattice.dx_m)");
+  }
+  if (d.mach > 0.15) d.warnings.push_back("Mach " + fmt(d.mach, 3) + " > 0.15: compressibility error ~Ma^2 = " +
+                                          fmt(d.mach * d.mach * 100, 2) + " %");
+
+  d.tauLimit = tauStabilityLimit(m.collision, m.les);
+  if (d.tauMin < d.tauLimit) {
+    // At fixed Mach (dt ~ dx) tau - 1/2 ~ 1/dx: the dx that reaches the limit.
+    const double dxOk = dx * (d.tauMin - 0.5) / (d.tauLimit - 0.5);
+    throw CaseError("relaxation time " + fmt(d.tauMin, 6) + " (at the " +
+                    (s.fluid.powerLaw ? std::string("viscosity floor") : std::string("fluid viscosity")) +
+                    ") is below " + fmt(d.tauLimit, 6) + ", the stability limit of lattice.collision = \"" +
+                    (m.collision == lbm::CollisionKind::BGK ? "bgk" : m.collision == lbm::CollisionKind::TRT ? "trt" : "regularized") +
+                    "\"" + (m.les ? " with LES" : " without LES") +
+                    ": turn les.enabled = true, use lattice.collision = \"regularized\", or a finer lattice.dx_m <= " +
+                    fmt(dxOk, 4) + " m at the same Mach number");
+  }
+  if (d.tauMin < 0.51)
+    d.warnings.push_back("relaxation time down to " + fmt(d.tauMin, 6) +
+                         " (< 0.51): under-resolved shear layers rely on the " +
+                         std::string(m.les ? "LES eddy viscosity" : "collision operator's robustness"));
+  if (d.tauMax > 3.0)
+    d.warnings.push_back("relaxation time up to " + fmt(d.tauMax, 4) +
+                         " (> 3): bounce-back wall location and low-shear accuracy degrade; lower "
+                         "fluid.viscosity_cap_Pa_s or use TRT");
+
+  const double q = m.lattice == lbm::LatticeKind::D3Q19 ? 19 : 27;
+  const double bytesPdf = m.precision == lbm::Precision::Double ? 8 : 4;
+  d.bytesPerCell = 2 * q * bytesPdf + 1 + (m.powerLaw ? 8 : 0) + (m.forceField ? 24 : 0);
+  d.memoryBytes = d.bytesPerCell * double(d.cells[0] + 2) * (d.cells[1] + 2) * (d.cells[2] + 2);
+  return d;
+}
+
+std::unique_ptr<lbm::Geometry> makeGeometry(const Scene& s, const Derived& d) {
+  if (s.domain.pipe)
+    return std::make_unique<lbm::Pipe>(d.cells[0], d.cells[2], d.pipeRadiusCells, s.domain.periodic[2], s.profile,
+                                       s.fluid.powerLaw ? s.fluid.n : 1.0);
+  return std::make_unique<lbm::Box>(d.cells, s.domain.periodic, s.domain.flowZ);
+}
+
+}  // namespace ballast::coupling

@@ -1,0 +1,119 @@
+#include "coupling/scene/Scene.h"
+
+#include <cmath>
+
+namespace ballast::coupling {
+
+namespace {
+lbm::FluidModel readLattice(CaseReader& r, Scene& s) {
+  lbm::FluidModel m;
+  m.lattice = r.choice("lattice.velocity_set", {"D3Q19", "D3Q27"}, "D3Q19") == "D3Q19" ? lbm::LatticeKind::D3Q19
+                                                                                        : lbm::LatticeKind::D3Q27;
+  const std::string op = r.choice("lattice.collision", {"bgk", "trt", "regularized"}, "trt");
+  m.collision = op == "bgk" ? lbm::CollisionKind::BGK
+                : op == "trt" ? lbm::CollisionKind::TRT : lbm::CollisionKind::Regularized;
+  m.precision = r.choice("lattice.precision", {"double", "single"}, "double") == "double" ? lbm::Precision::Double
+                                                                                          : lbm::Precision::Single;
+  m.trtMagic = r.number("lattice.trt_magic", closed(1e-3, 1.0), 3.0 / 16.0);
+  s.dx_m = r.number("lattice.dx_m", positive(1.0));
+  if (r.has("lattice.dt_s")) {
+    s.dt_s = r.number("lattice.dt_s", positive(10.0));
+  } else {
+    s.targetMach = r.number("lattice.target_mach", closed(1e-3, 0.5), 0.1);
+  }
+  s.maxMach = r.number("lattice.max_mach", closed(0.01, 0.6), 0.3);
+  m.les = r.boolean("les.enabled", false);
+  m.smagorinsky = r.number("les.smagorinsky_constant", closed(0.0, 0.5), 0.17);
+  return m;
+}
+
+FluidProperties readFluid(CaseReader& r) {
+  FluidProperties f;
+  f.density_kg_m3 = r.number("fluid.density_kg_m3", closed(1.0, 2e4));
+  f.powerLaw = r.choice("fluid.rheology", {"newtonian", "power_law"}) == "power_law";
+  if (f.powerLaw) {
+    f.K_Pa_sn = r.number("fluid.consistency_K_Pa_sn", positive(1e4));
+    f.n = r.number("fluid.flow_index_n", {0.05, 2.0});
+    f.floor_Pa_s = r.number("fluid.viscosity_floor_Pa_s", positive(1e4));
+    f.cap_Pa_s = r.number("fluid.viscosity_cap_Pa_s", positive(1e6));
+    if (f.cap_Pa_s <= f.floor_Pa_s)
+      throw CaseError(r.source() + ": fluid.viscosity_cap_Pa_s = " + std::to_string(f.cap_Pa_s) +
+                      " must exceed fluid.viscosity_floor_Pa_s = " + std::to_string(f.floor_Pa_s));
+  } else {
+    f.viscosity_Pa_s = r.number("fluid.viscosity_Pa_s", positive(1e4));
+  }
+  return f;
+}
+
+Domain readDomain(CaseReader& r) {
+  Domain d;
+  d.pipe = r.choice("domain.shape", {"pipe", "box"}) == "pipe";
+  if (d.pipe) {
+    d.diameter_m = r.number("domain.pipe_diameter_m", positive(100.0));
+    d.height_m = r.number("domain.height_m", positive(1e4));
+    const bool periodicZ = r.boolean("domain.periodic_z", false);
+    d.periodic = {false, false, periodicZ};
+    d.flowZ = !periodicZ;
+  } else {
+    d.box_m = r.vector3("domain.box_size_m", positive(1e4));
+    d.periodic = r.bool3("domain.periodic", std::array<bool, 3>{false, false, false});
+    d.flowZ = r.boolean("domain.inlet_outlet_z", false);
+    if (d.flowZ && d.periodic[2])
+      throw CaseError(r.source() + ": domain.inlet_outlet_z = true needs domain.periodic[2] = false");
+  }
+  d.wall = r.choice("domain.wall", {"staircase", "bouzidi"}, "bouzidi") == "bouzidi" ? lbm::WallScheme::Bouzidi
+                                                                                    : lbm::WallScheme::Staircase;
+  d.bodyForce_N_m3 = r.vector3("domain.body_force_N_m3", closed(-1e7, 1e7), std::array<double, 3>{0, 0, 0});
+  return d;
+}
+
+lbm::InletLaw readInlet(CaseReader& r) {
+  lbm::InletLaw law;
+  const std::string kind = r.choice("inlet.law", {"constant", "ramp", "staircase", "table"}, "constant");
+  if (kind == "constant") {
+    law.kind = lbm::InletLaw::Kind::Constant;
+    law.velocity = r.number("inlet.velocity_m_s", closed(-50.0, 50.0), 0.0);
+  } else if (kind == "ramp") {
+    law.kind = lbm::InletLaw::Kind::Ramp;
+    law.rampStart = r.number("inlet.ramp_start_s", nonNegative(1e4), 0.5);
+    law.rampRate = r.number("inlet.ramp_rate_m_s2", closed(0.0, 100.0), 0.2);
+  } else if (kind == "staircase") {
+    law.kind = lbm::InletLaw::Kind::Staircase;
+    law.stepSize = r.number("inlet.step_m_s", closed(0.0, 10.0), 0.05);
+    law.stepPeriod = r.number("inlet.step_period_s", positive(1e4), 3.0);
+    law.stepOffset = r.number("inlet.step_offset_s", closed(-1e4, 1e4), 1.0);
+  } else {
+    std::string path = r.text("inlet.table_csv");
+    try {
+      lbm::loadInletTable(path, law);
+    } catch (const std::runtime_error& e) {
+      throw CaseError(r.source() + ": " + e.what());
+    }
+  }
+  return law;
+}
+}  // namespace
+
+Scene readScene(CaseReader& r) {
+  Scene s;
+  s.name = r.text("run.name", "scene");
+  s.endTime_s = r.number("run.end_time_s", positive(1e6));
+  s.model = readLattice(r, s);
+  s.fluid = readFluid(r);
+  s.domain = readDomain(r);
+  if (s.domain.flowZ) {
+    s.inlet = readInlet(r);
+    s.profile = r.choice("inlet.profile", {"plug", "developed"}, "plug") == "plug" ? lbm::InletProfile::Plug
+                                                                                  : lbm::InletProfile::Developed;
+    s.outletPressure_Pa = r.number("outlet.pressure_Pa", closed(-1e7, 1e7), 0.0);
+  }
+  s.output.vtkEvery_s = r.number("output.vtk_every_s", nonNegative(1e6), 0.0);
+  s.output.seriesEvery_s = r.number("output.series_every_s", nonNegative(1e6), 0.0);
+  s.output.checkpointEvery_s = r.number("checkpoint.every_s", nonNegative(1e6), 0.0);
+  s.output.healthEvery = r.integer("run.health_check_every_steps", 1, 1000000, 50);
+  r.finish();
+  s.resolvedToml = r.resolved();
+  return s;
+}
+
+}  // namespace ballast::coupling

@@ -1,0 +1,23 @@
+#pragma once
+// The fluid of one block as VTK image data, in physical units: point data at cell centres
+// (origin at the first interior cell centre, spacing dx) with arrays
+//   velocity [m/s], pressure [Pa, relative to the outlet/reference], apparent_viscosity [Pa s],
+//   shear_rate [1/s], cell_type (0 fluid, 1 wall, 2 inlet, 3 outlet, 4 ghost, 5 solid).
+// Non-fluid cells carry zero velocity, pressure and viscosity.
+#include <vtkImageData.h>
+#include <vtkSmartPointer.h>
+
+#include "lbm/Fluid.h"
+#include "lbm/units/UnitConverter.h"
+
+namespace ballast::lbm {
+
+vtkSmartPointer<vtkImageData> fluidToVtk(const Fluid& fluid, const UnitConverter& units);
+
+// Fluid cells whose apparent viscosity sits at the floor or at the cap (power-law fluids).
+struct ViscosityBounds {
+  std::size_t fluidCells = 0, atFloor = 0, atCap = 0;
+};
+ViscosityBounds countViscosityBounds(const Fluid& fluid);
+
+}  // namespace ballast::lbm
