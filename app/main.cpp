@@ -7,7 +7,6 @@
 #include <iostream>
 
 #include "coupling/output/AtomicFile.h"
-#include "coupling/output/Checkpoint.h"
 #include "coupling/run/Simulation.h"
 #include "coupling/scene/CaseReader.h"
 #include "coupling/scene/Derived.h"
@@ -96,9 +95,7 @@ int main(int argc, char** argv) {
     if (!restartDir.empty()) {
       opt.out = restartDir;
       opt.restart = true;
-      const auto cp = coupling::readCheckpoint(fs::path(restartDir) / "checkpoint.h5");
-      auto reader = coupling::CaseReader::fromString(cp.sceneToml, overrides, restartDir + "/checkpoint.h5");
-      scene = coupling::readScene(reader);
+      scene = coupling::restartScene(restartDir, overrides);
     } else {
       if (casePath.empty()) throw coupling::CaseError("run needs a case file (or --restart DIR)");
       opt.out = outDir;

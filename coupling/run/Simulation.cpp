@@ -29,6 +29,12 @@ nlohmann::json tomlToJson(const std::string& toml) {
 }
 }  // namespace
 
+Scene restartScene(const fs::path& dir, const std::vector<std::string>& overrides) {
+  const auto cp = readCheckpoint(dir / "checkpoint.h5");
+  auto reader = CaseReader::fromString(cp.sceneToml, overrides, (dir / "checkpoint.h5").string());
+  return readScene(reader);
+}
+
 std::int64_t Simulation::interval(double every_s, double dt) {
   if (every_s <= 0.0) return 0;
   return std::max<std::int64_t>(1, std::llround(every_s / dt));

@@ -28,6 +28,9 @@ struct RunResult {
   std::string message;
 };
 
+// The scene stored in dir/checkpoint.h5, with further overrides (for `ballast run --restart`).
+Scene restartScene(const std::filesystem::path& dir, const std::vector<std::string>& overrides = {});
+
 class Simulation {
  public:
   Simulation(Scene scene, RunOptions options);

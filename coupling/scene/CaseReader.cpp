@@ -1,6 +1,7 @@
 #include "coupling/scene/CaseReader.h"
 
 #include <cmath>
+#include <filesystem>
 #include <fstream>
 #include <functional>
 #include <sstream>
@@ -193,6 +194,13 @@ std::string CaseReader::text(const std::string& key, std::optional<std::string> 
   }
   record(key, toml::value<std::string>(v));
   return v;
+}
+
+std::string CaseReader::path(const std::string& key) {
+  std::filesystem::path p = text(key);
+  if (p.is_relative() && std::filesystem::exists(source_)) p = std::filesystem::absolute(std::filesystem::path(source_).parent_path() / p);
+  record(key, toml::value<std::string>(p.string()));
+  return p.string();
 }
 
 std::string CaseReader::choice(const std::string& key, std::initializer_list<const char*> options,

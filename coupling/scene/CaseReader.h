@@ -43,6 +43,8 @@ class CaseReader {
   std::string choice(const std::string& key, std::initializer_list<const char*> options,
                      std::optional<std::string> fallback = std::nullopt);
   std::string text(const std::string& key, std::optional<std::string> fallback = std::nullopt);
+  // A file path; a relative one is taken relative to the case file's folder.
+  std::string path(const std::string& key);
   std::array<double, 3> vector3(const std::string& key, Range r, std::optional<std::array<double, 3>> fallback = std::nullopt);
   std::array<bool, 3> bool3(const std::string& key, std::optional<std::array<bool, 3>> fallback = std::nullopt);
   bool has(const std::string& key) const;

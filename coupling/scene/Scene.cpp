@@ -83,7 +83,7 @@ lbm::InletLaw readInlet(CaseReader& r) {
     law.stepPeriod = r.number("inlet.step_period_s", positive(1e4), 3.0);
     law.stepOffset = r.number("inlet.step_offset_s", closed(-1e4, 1e4), 1.0);
   } else {
-    std::string path = r.text("inlet.table_csv");
+    const std::string path = r.path("inlet.table_csv");
     try {
       lbm::loadInletTable(path, law);
     } catch (const std::runtime_error& e) {

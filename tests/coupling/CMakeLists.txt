@@ -1,0 +1,23 @@
+ballast_test(coupling_tests LABEL unit LIBS ballast_coupling SOURCES
+  scene/test_case_reader.cpp
+  scene/test_derived.cpp
+  run/test_inlet_law.cpp
+  run/test_restart.cpp
+  run/test_instability.cpp
+  output/test_output.cpp)
+target_compile_definitions(coupling_tests PRIVATE BALLAST_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
+  BALLAST_BINARY="$<TARGET_FILE:ballast>")
+add_dependencies(coupling_tests ballast)
+
+ballast_test(coupling_hard_case LABEL validation LIBS ballast_coupling SOURCES run/test_hard_case.cpp)
+target_compile_definitions(coupling_hard_case PRIVATE BALLAST_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+
+# ParaView really opens what the code writes: pvpython reads the .pvd series of a short run.
+find_program(PVPYTHON pvpython)
+if(PVPYTHON)
+  add_test(NAME paraview_opens_fluid_series
+    COMMAND ${CMAKE_COMMAND} -E env OMP_NUM_THREADS=2
+      sh -c "rm -rf pv_out && $<TARGET_FILE:ballast> run ${PROJECT_SOURCE_DIR}/tests/coupling/output/tiny_pipe.toml --out pv_out -q && ${PVPYTHON} ${PROJECT_SOURCE_DIR}/tests/coupling/output/check_fluid_series.py pv_out"
+    WORKING_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR})
+  set_tests_properties(paraview_opens_fluid_series PROPERTIES LABELS unit TIMEOUT 300)
+endif()
