@@ -1,0 +1,2 @@
+add_executable(bench_dem_contacts bench_dem_contacts.cpp)
+target_link_libraries(bench_dem_contacts PRIVATE ballast_dem)

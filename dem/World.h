@@ -1,0 +1,130 @@
+#pragma once
+// The DEM system: stones, walls, materials and the contact model, advanced by step(dt).
+// This is the API the fluid coupling uses; see docs/dem.md "Public API".
+#include "dem/contact/HertzMindlin.h"
+#include "dem/geometry/Wall.h"
+#include "dem/io/WorldState.h"
+#include "dem/material/PairTable.h"
+#include "dem/neighbor/LinkedCells.h"
+
+#include <unordered_map>
+#include <vector>
+
+namespace ballast::dem {
+
+struct WorldConfig {
+  Eigen::Vector3d gravity_m_s2 = Eigen::Vector3d(0.0, 0.0, -9.81);
+  double neighbor_skin_m = 0.003;  // Verlet skin of the pair list, (0, 1]
+  double time_step_safety = 0.2;   // largest dt as a fraction of the Rayleigh time, (0, 1]
+  RollingLaw rolling;              // EPSD by default (does not chatter at rest)
+
+  void validate() const;
+};
+
+struct StoneSpec {
+  double radius_m = 0.015;
+  Eigen::Vector3d position_m = Eigen::Vector3d::Zero();
+  Eigen::Vector3d velocity_m_s = Eigen::Vector3d::Zero();
+  Eigen::Vector3d angular_velocity_rad_s = Eigen::Vector3d::Zero();
+  int material = 0;
+};
+
+class World {
+ public:
+  World(const WorldConfig& config, std::vector<Material> materials);
+
+  // --- set-up ---
+  void setPairProperties(int materialA, int materialB, const PairProperties& properties);
+  int addWall(const Wall& wall);                 // returns the wall index
+  std::int64_t addStone(const StoneSpec& stone); // returns the persistent id
+  void setOutletHeight(double z_m) { removal_.outlet_height_m = z_m; }
+
+  // --- coupling ---
+  // One velocity-Verlet step. Throws std::invalid_argument if dt exceeds stableTimeStep().
+  void step(double dt_s);
+  // Force and torque on stone `index`, added in every step until overwritten. Fluid forces
+  // (drag, pressure gradient, buoyancy) belong here; gravity is added by the DEM itself.
+  void setExternalForce(std::size_t index, const Eigen::Vector3d& force_N,
+                        const Eigen::Vector3d& torque_Nm = Eigen::Vector3d::Zero());
+  void setVelocity(std::size_t index, const Eigen::Vector3d& velocity_m_s,
+                   const Eigen::Vector3d& angularVelocity_rad_s);
+  const Particles& particles() const { return particles_; }
+  double time_s() const { return time_; }
+  std::uint64_t stepCount() const { return step_; }
+  double stableTimeStep() const;  // time_step_safety x smallest Rayleigh time
+
+  // --- bookkeeping ---
+  const Removal& removal() const { return removal_; }
+  CollisionCounter& collisions() { return collisions_; }
+  const CollisionCounter& collisions() const { return collisions_; }
+  const Material& material(int index) const { return pairs_.material(index); }
+  double kineticEnergy() const;  // J, translation + rotation
+  double elasticEnergy() const;  // J, Hertz normal energy of touching contacts
+  Eigen::Vector3d wallForce(int wall) const;  // N, force the stones exert on a wall
+  struct ContactCounts {
+    std::size_t candidatePairs;  // stone pairs in the Verlet list (evaluated every step)
+    std::size_t touchingPairs;
+    std::size_t candidateWall;   // stone-wall slots evaluated every step
+    std::size_t touchingWall;
+  };
+  ContactCounts contactCounts() const;
+
+  // --- checkpoint ---
+  WorldState exportState() const;
+  void importState(const WorldState& state);
+
+ private:
+  struct StonePairSlot {
+    ParticlePair pair;
+    ContactState state;
+    bool touching = false;
+    bool started = false;
+    ContactResult result;
+  };
+  struct WallSlot {
+    int stone;
+    int wall;
+    ContactState state;
+    bool touching = false;
+    ContactResult result;
+  };
+  struct Touch {
+    Eigen::Vector3d normal;
+    double overlap;  // > 0 when touching
+  };
+  using History = std::unordered_map<ContactKey, ContactState, ContactKeyHash>;
+
+  void computeForces(double dt);
+  bool neighborsStale() const;
+  History stoneHistory() const;
+  History wallHistory() const;
+  double rayleighTime(std::size_t index) const;
+  void rebuildContacts(const History& history, const History& wallHistory);
+  void evaluateStonePairs(double dt);
+  void evaluateWallContacts(double dt);
+  void accumulate();
+  void removeOutflow();
+  void requirePairsSet() const;
+  Touch touch(const StonePairSlot& s) const;
+  Touch touch(const WallSlot& s) const;
+  ContactKey key(const StonePairSlot& s) const;
+  ContactKey key(const WallSlot& s) const;
+
+  WorldConfig config_;
+  PairTable pairs_;
+  std::vector<Wall> walls_;
+  Particles particles_;
+  std::vector<StonePairSlot> stonePairs_;
+  std::vector<WallSlot> wallSlots_;
+  std::vector<Eigen::Vector3d> positionsAtRebuild_;
+  bool contactsDirty_ = true;
+  bool forcesValid_ = false;
+  double minRayleigh_s_;
+  double time_ = 0.0;
+  std::uint64_t step_ = 0;
+  std::int64_t nextId_ = 0;
+  Removal removal_;
+  CollisionCounter collisions_;
+};
+
+}  // namespace ballast::dem

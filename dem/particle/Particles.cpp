@@ -1,0 +1,36 @@
+#include "dem/particle/Particles.h"
+
+#include <numbers>
+
+namespace ballast::dem {
+
+void Particles::appendSphere(std::int64_t newId, double radius_m, double density_kg_m3,
+                             const Eigen::Vector3d& position_m, std::int32_t materialIndex) {
+  const double m = density_kg_m3 * 4.0 / 3.0 * std::numbers::pi * radius_m * radius_m * radius_m;
+  const Eigen::Vector3d zero = Eigen::Vector3d::Zero();
+  id.push_back(newId);
+  radius.push_back(radius_m);
+  mass.push_back(m);
+  inertia.push_back(0.4 * m * radius_m * radius_m);
+  position.push_back(position_m);
+  velocity.push_back(zero);
+  angularVelocity.push_back(zero);
+  orientation.push_back(Eigen::Quaterniond::Identity());
+  material.push_back(materialIndex);
+  force.push_back(zero);
+  torque.push_back(zero);
+  externalForce.push_back(zero);
+  externalTorque.push_back(zero);
+  contactCount.push_back(0);
+}
+
+void Particles::eraseMarked(const std::vector<char>& remove) {
+  forEachArray(*this, [&](const char*, auto& array) {
+    std::size_t kept = 0;
+    for (std::size_t i = 0; i < array.size(); ++i)
+      if (!remove[i]) array[kept++] = array[i];
+    array.resize(kept);
+  });
+}
+
+}  // namespace ballast::dem

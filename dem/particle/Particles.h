@@ -1,0 +1,56 @@
+#pragma once
+// Structure-of-arrays storage of spherical stones. Index i addresses the same stone in every
+// array; `id` is the persistent identity (indices change when stones are removed).
+#include <Eigen/Geometry>
+
+#include <cstdint>
+#include <vector>
+
+namespace ballast::dem {
+
+struct Particles {
+  std::vector<std::int64_t> id;
+  std::vector<double> radius;                      // m
+  std::vector<double> mass;                        // kg
+  std::vector<double> inertia;                     // kg m^2, solid sphere 2/5 m r^2
+  std::vector<Eigen::Vector3d> position;           // m
+  std::vector<Eigen::Vector3d> velocity;           // m/s
+  std::vector<Eigen::Vector3d> angularVelocity;    // rad/s
+  std::vector<Eigen::Quaterniond> orientation;     // body to world
+  std::vector<std::int32_t> material;              // index into the World's materials
+  std::vector<Eigen::Vector3d> force;              // N, sum of contact forces (last evaluation)
+  std::vector<Eigen::Vector3d> torque;             // N m, sum of contact torques
+  std::vector<Eigen::Vector3d> externalForce;      // N, set by the fluid coupling, persists
+  std::vector<Eigen::Vector3d> externalTorque;     // N m, set by the fluid coupling, persists
+  std::vector<std::int32_t> contactCount;          // touching neighbours and walls
+
+  std::size_t size() const { return id.size(); }
+
+  // Calls f(name, array) for every array, in a fixed order (used by I/O and compaction).
+  template <class Self, class F>
+  static void forEachArray(Self& p, F&& f) {
+    f("id", p.id);
+    f("radius", p.radius);
+    f("mass", p.mass);
+    f("inertia", p.inertia);
+    f("position", p.position);
+    f("velocity", p.velocity);
+    f("angular_velocity", p.angularVelocity);
+    f("orientation", p.orientation);
+    f("material", p.material);
+    f("force", p.force);
+    f("torque", p.torque);
+    f("external_force", p.externalForce);
+    f("external_torque", p.externalTorque);
+    f("contact_count", p.contactCount);
+  }
+
+  // Appends a solid sphere at rest in orientation identity.
+  void appendSphere(std::int64_t newId, double radius_m, double density_kg_m3,
+                    const Eigen::Vector3d& position_m, std::int32_t materialIndex);
+
+  // Removes every stone with remove[i] != 0, keeping the order of the others.
+  void eraseMarked(const std::vector<char>& remove);
+};
+
+}  // namespace ballast::dem
