@@ -11,3 +11,6 @@ add_library(ballast_lbm STATIC
   instances/FluidD3Q27_float.cpp)
 target_include_directories(ballast_lbm PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(ballast_lbm PUBLIC OpenMP::OpenMP_CXX VTK::CommonDataModel VTK::CommonCore)
+# The kernels never read errno: without it, sqrt/pow in the local relaxation can be vectorised.
+set_source_files_properties(instances/FluidD3Q19_double.cpp instances/FluidD3Q19_float.cpp
+  instances/FluidD3Q27_double.cpp instances/FluidD3Q27_float.cpp PROPERTIES COMPILE_OPTIONS -fno-math-errno)

@@ -60,6 +60,14 @@ struct CellState {
   double tau = 0.0;
 };
 
+// The velocity set at run time, for code outside the kernels that walks links (moving boundaries).
+struct LatticeInfo {
+  int Q = 0;
+  const int (*c)[3] = nullptr;
+  const double* w = nullptr;
+  const int* opp = nullptr;
+};
+
 struct Instability {
   std::array<int, 3> cell;  // global coordinates
   std::string quantity;     // "density" or "velocity"
@@ -93,6 +101,15 @@ class Fluid {
   virtual double totalMass() const = 0;
   // First cell whose density leaves [rhoMin, rhoMax], or whose |u| exceeds uMax, or is NaN.
   virtual std::optional<Instability> findInstability(double rhoMin, double rhoMax, double uMax) const = 0;
+
+  // Moving boundaries (the coupling's particles). Populations are those of the current lattice,
+  // post-collision; the hook runs inside step() after the static boundary sweeps and before
+  // stream-collide, so it may write the slots that fluid cells pull from particle cells.
+  virtual LatticeInfo lattice() const = 0;
+  virtual double population(int q, std::size_t cell) const = 0;
+  virtual void setPopulation(int q, std::size_t cell, double value) = 0;
+  virtual void setCellType(std::size_t cell, CellType type) = 0;
+  virtual void setBoundaryHook(std::function<void(Fluid&)> hook) = 0;
 
   // Raw state for checkpoints: populations of the current lattice and the shear-rate state.
   virtual std::vector<double> saveState() const = 0;

@@ -57,6 +57,7 @@ class FluidImpl final : public Fluid {
     applyNoSlipWall(block_, flags_, links_.wall, model_.wallScheme, src_);
     applyVelocityInlet(block_, links_.inlet, inlet_.data(), model_.rhoInlet, src_);
     applyPressureOutlet(block_, links_.outlet, model_.rhoOutlet, src_);
+    if (hook_) hook_(*this);
     kernel_(block_, flags_, src_, dst_, shear_.data());
     std::swap(src_, dst_);
     ++steps_;
@@ -143,6 +144,12 @@ class FluidImpl final : public Fluid {
     return std::nullopt;
   }
 
+  LatticeInfo lattice() const override { return {L::Q, L::c, L::w, L::opp.data()}; }
+  double population(int q, std::size_t i) const override { return double(src_(q, i)); }
+  void setPopulation(int q, std::size_t i, double v) override { src_(q, i) = T(v); }
+  void setCellType(std::size_t i, CellType t) override { flags_[i] = t; }
+  void setBoundaryHook(std::function<void(Fluid&)> hook) override { hook_ = std::move(hook); }
+
   std::vector<double> saveState() const override {
     std::vector<double> s(src_.raw().begin(), src_.raw().end());
     s.insert(s.end(), dst_.raw().begin(), dst_.raw().end());
@@ -181,6 +188,7 @@ class FluidImpl final : public Fluid {
   std::array<std::vector<double>, 3> force_;
   Kernel kernel_;
   std::array<double, 3> inlet_{0.0, 0.0, 0.0};
+  std::function<void(Fluid&)> hook_;
   std::int64_t steps_ = 0;
 };
 

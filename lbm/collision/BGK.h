@@ -10,6 +10,7 @@ struct BGK {
   static constexpr bool needsStress = false;
   void collide(double f[], const double feq[], const double S[], double tau, const Sym3&) const {
     const double omega = 1.0 / tau, keep = 1.0 - 0.5 * omega;
+#pragma GCC unroll 32
     for (int q = 0; q < L::Q; ++q) f[q] += -omega * (f[q] - feq[q]) + keep * S[q];
   }
 };

@@ -16,6 +16,7 @@ struct Regularized {
     // With Guo forcing f - feq = f1 - S/2, so BGK reads feq + (1 - 1/tau) f1 + S/2; Pi here is the
     // stress of f1 (forcing-corrected by the kernel), and only f1 is regularized.
     const double keepNeq = 1.0 - 1.0 / tau, keepS = 0.5;
+#pragma GCC unroll 32
     for (int q = 0; q < L::Q; ++q) {
       const int cx = L::c[q][0], cy = L::c[q][1], cz = L::c[q][2];
       const double QPi = (cx * cx - cs2) * Pi.xx + (cy * cy - cs2) * Pi.yy + (cz * cz - cs2) * Pi.zz +

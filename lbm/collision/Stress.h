@@ -13,6 +13,7 @@ struct Sym3 {
 template <class L>
 inline Sym3 nonEquilibriumStress(const double f[], const double feq[]) {
   Sym3 P;
+#pragma GCC unroll 32
   for (int q = 0; q < L::Q; ++q) {
     const double d = f[q] - feq[q];
     const int cx = L::c[q][0], cy = L::c[q][1], cz = L::c[q][2];

@@ -17,6 +17,7 @@ struct TRT {
     const double wm = 1.0 / (0.5 + magic / (tau - 0.5));
     const double kp = 1.0 - 0.5 * wp, km = 1.0 - 0.5 * wm;
     double out[L::Q];
+#pragma GCC unroll 32
     for (int q = 0; q < L::Q; ++q) {
       const int o = L::opp[q];
       const double fp = 0.5 * (f[q] + f[o]), fm = 0.5 * (f[q] - f[o]);
@@ -24,6 +25,7 @@ struct TRT {
       const double sp = 0.5 * (S[q] + S[o]), sm = 0.5 * (S[q] - S[o]);
       out[q] = f[q] - wp * (fp - ep) - wm * (fm - em) + kp * sp + km * sm;
     }
+#pragma GCC unroll 32
     for (int q = 0; q < L::Q; ++q) f[q] = out[q];
   }
 };

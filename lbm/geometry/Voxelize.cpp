@@ -21,9 +21,10 @@ CellFlags voxelize(const Block& b, const Geometry& g) {
   const auto periodic = g.periodic();
   for (int axis = 0; axis < 3; ++axis) {
     if (!periodic[axis]) continue;
-    forEachPeriodicGhost(b, axis, [&](std::size_t ghost, std::size_t src) {
-      flags[ghost] = flags[src] == CellType::Fluid ? CellType::Ghost : flags[src];
-    });
+    for (int side = 0; side < 2; ++side)
+      forEachPeriodicGhost(b, axis, side, [&](std::size_t ghost, std::size_t src) {
+        flags[ghost] = flags[src] == CellType::Fluid ? CellType::Ghost : flags[src];
+      });
   }
   return flags;
 }

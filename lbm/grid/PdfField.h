@@ -6,6 +6,9 @@
 //   Bytes moved per fluid cell and step: Q * sizeof(T) read + Q * sizeof(T) written
 //   (D3Q19 double: 304 B; plus the 1-byte cell flag, and 8 B shear-rate state with a
 //   power-law fluid, read and written).
+//   The distance between two directions (stride) is cellCount rounded up to a whole number of
+//   64-byte lines, so that cell i of every direction sits at the same offset in its cache line;
+//   the stream-collide kernel then writes whole lines with non-temporal stores (no write-allocate).
 #include <cstddef>
 #include <memory>
 #include <new>
@@ -33,17 +36,24 @@ using AlignedVector = std::vector<T, AlignedAllocator<T>>;
 template <class L, class T = double>
 class PdfField {
  public:
-  explicit PdfField(const Block& b) : cells_(b.cellCount()), data_(std::size_t(L::Q) * cells_, T(0)) {}
-  T& operator()(int q, std::size_t cell) { return data_[std::size_t(q) * cells_ + cell]; }
-  T operator()(int q, std::size_t cell) const { return data_[std::size_t(q) * cells_ + cell]; }
-  T* direction(int q) { return data_.data() + std::size_t(q) * cells_; }
-  const T* direction(int q) const { return data_.data() + std::size_t(q) * cells_; }
+  static constexpr std::size_t lineValues = 64 / sizeof(T);
+
+  explicit PdfField(const Block& b)
+      : cells_(b.cellCount()),
+        stride_((cells_ + lineValues - 1) / lineValues * lineValues),
+        data_(std::size_t(L::Q) * stride_, T(0)) {}
+  T& operator()(int q, std::size_t cell) { return data_[std::size_t(q) * stride_ + cell]; }
+  T operator()(int q, std::size_t cell) const { return data_[std::size_t(q) * stride_ + cell]; }
+  T* direction(int q) { return data_.data() + std::size_t(q) * stride_; }
+  const T* direction(int q) const { return data_.data() + std::size_t(q) * stride_; }
   std::size_t cells() const { return cells_; }
+  std::size_t stride() const { return stride_; }  // values from one direction to the next (>= cells())
   AlignedVector<T>& raw() { return data_; }
   const AlignedVector<T>& raw() const { return data_; }
 
  private:
   std::size_t cells_;
+  std::size_t stride_;
   AlignedVector<T> data_;
 };
 

@@ -55,11 +55,16 @@ struct LocalRelaxation {
     double lo = 0.0, hi = 2.0 * P;
     double g = (guess > lo && guess < hi) ? guess : 0.5 * hi;
     for (int it = 0; it < maxIterations; ++it) {
-      const double h = g * tauAt(g) - P;
+      const auto v = viscosity.withSlope(g);  // one pow per iteration
+      const double nuT = turbulence.eddyViscosity(g);
+      const double h = g * (0.5 + 3.0 * (v.nu + nuT)) - P;
+      if (h == 0.0) return g;
       if (h > 0.0) hi = g; else lo = g;
-      const double slope = 0.5 + 3.0 * (viscosity.stressSlope(g) + 2.0 * turbulence.eddyViscosity(g));
+      const double slope = 0.5 + 3.0 * (v.slope + 2.0 * nuT);
       double next = g - h / slope;
-      if (!(next > lo && next < hi)) next = 0.5 * (lo + hi);  // Newton left the bracket: bisect
+      // Newton left the bracket: bisect. The bracket is closed: a Newton step that lands on the
+      // root, or rounds back onto g (= lo or hi), must count as converged, not be bisected away.
+      if (!(next >= lo && next <= hi)) next = 0.5 * (lo + hi);
       if (std::abs(next - g) <= tolerance * next) return next;
       g = next;
     }

@@ -24,12 +24,16 @@ struct PowerLawViscosity {
     if (g <= 0.0) return n < 1.0 ? nuMax : nuMin;
     return std::clamp(k * std::pow(g, n - 1.0), nuMin, nuMax);
   }
-  // d(g * nu(g))/dg: nu in the clamped ranges, n * k g^(n-1) in between.
-  double stressSlope(double g) const {
-    if (g <= 0.0) return n < 1.0 ? nuMax : nuMin;
+  // nu(g) and d(g * nu(g))/dg (nu in the clamped ranges, n k g^(n-1) in between), one pow.
+  struct WithSlope {
+    double nu, slope;
+  };
+  WithSlope withSlope(double g) const {
+    if (g <= 0.0) return {nu(g), nu(g)};
     const double raw = k * std::pow(g, n - 1.0);
-    if (raw >= nuMax || raw <= nuMin) return std::clamp(raw, nuMin, nuMax);
-    return n * raw;
+    if (raw >= nuMax) return {nuMax, nuMax};
+    if (raw <= nuMin) return {nuMin, nuMin};
+    return {raw, n * raw};
   }
 };
 

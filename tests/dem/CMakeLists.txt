@@ -31,6 +31,6 @@ if(PVPYTHON)
   add_test(NAME dem_vtp_pvpython
            COMMAND ${PVPYTHON} ${CMAKE_CURRENT_SOURCE_DIR}/io/check_vtp.py
                    ${CMAKE_CURRENT_BINARY_DIR}/sample_particles.vtp)
-  set_tests_properties(dem_vtp_write PROPERTIES FIXTURES_SETUP dem_vtp LABELS unit)
-  set_tests_properties(dem_vtp_pvpython PROPERTIES FIXTURES_REQUIRED dem_vtp LABELS unit)
+  set_tests_properties(dem_vtp_write PROPERTIES FIXTURES_SETUP dem_vtp LABELS "unit;paraview")
+  set_tests_properties(dem_vtp_pvpython PROPERTIES FIXTURES_REQUIRED dem_vtp LABELS "unit;paraview")
 endif()
