@@ -1,4 +1,5 @@
-// ballast: command-line front end. `ballast run CASE.toml`, `ballast check CASE.toml`.
+// ballast: command-line front end. `ballast run CASE.toml`, `ballast check CASE.toml`,
+// `ballast drag --re 1,10,100 --cells-per-diameter 8,16 --n 1,0.5 --out DIR` (resolved drag table).
 #include <CLI/CLI.hpp>
 
 #include <chrono>
@@ -7,6 +8,7 @@
 #include <iostream>
 
 #include "coupling/output/AtomicFile.h"
+#include "coupling/resolved/drag/FixedSphereDrag.h"
 #include "coupling/run/Simulation.h"
 #include "coupling/scene/CaseReader.h"
 #include "coupling/scene/Derived.h"
@@ -83,8 +85,41 @@ int main(int argc, char** argv) {
   chk->add_option("case", casePath, "case file (TOML)")->required();
   chk->add_option("--set", overrides, "override a key: section.key=value (repeatable)");
 
+  // Drag calibration of the resolved route: one fixed sphere per (Re, n, D) -> DIR/drag.csv.
+  std::vector<double> dragRe{1, 10, 100}, dragD{8, 16}, dragN{1};
+  coupling::DragCase dragBase;
+  bool dragSimple = false;
+  auto* drag = app.add_subcommand("drag", "fixed-sphere drag table (resolved route) -> OUT/drag.csv");
+  drag->add_option("--re", dragRe, "particle Reynolds numbers (Re_PL for n < 1)")->delimiter(',');
+  drag->add_option("--cells-per-diameter", dragD, "resolutions")->delimiter(',');
+  drag->add_option("--n", dragN, "power-law indices (1: Newtonian)")->delimiter(',');
+  drag->add_option("--width", dragBase.widthDiameters, "periodic box width W / D");
+  drag->add_option("--length", dragBase.lengthDiameters, "inlet-outlet length L / D");
+  drag->add_flag("--les", dragBase.les, "Smagorinsky closure (Re ~ 1000)");
+  drag->add_flag("--simple", dragSimple, "simple bounce-back instead of Bouzidi");
+  drag->add_option("--out", outDir, "output folder (default: out)");
+
   CLI11_PARSE(app, argc, argv);
   try {
+    if (drag->parsed()) {
+      coupling::prepareOutputDirectory(outDir);
+      if (dragSimple) dragBase.boundary = coupling::SphereBoundary::Simple;
+      std::vector<coupling::DragCase> cases;
+      std::vector<coupling::DragResult> results;
+      for (double n : dragN)
+        for (double d : dragD)
+          for (double re : dragRe) {
+            coupling::DragCase c = dragBase;
+            c.re = re, c.n = n, c.cellsPerDiameter = d;
+            cases.push_back(c);
+            results.push_back(coupling::runFixedSphereDrag(c));
+            const auto& r = results.back();
+            std::printf("Re %g n %g D %g: Cd %.4f ref %.4f error %+.2f %% (%ld steps%s, %.0f s)\n", re, n, d, r.cd,
+                        r.referenceCd, 100 * r.error, r.steps, r.converged ? "" : ", NOT converged", r.wallSeconds);
+            coupling::writeDragTable((fs::path(outDir) / "drag.csv").string(), cases, results);  // after each row
+          }
+      return 0;
+    }
     if (chk->parsed()) {
       auto reader = coupling::CaseReader::fromFile(casePath, overrides);
       return check(coupling::readScene(reader));

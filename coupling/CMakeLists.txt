@@ -1,6 +1,7 @@
 # ballast_coupling: the only library that knows both the fluid (lbm/) and the particles (dem/).
 # scene/: case files -> validated scene -> derived lattice parameters; output/: atomic files,
-# VTK series, time series, HDF5 checkpoints; run/: the time loop.
+# VTK series, time series, HDF5 checkpoints; run/: the time loop; resolved/: spheres resolved by
+# the lattice (mapping, momentum exchange, refill).
 add_library(ballast_coupling STATIC
   scene/CaseReader.cpp
   scene/Scene.cpp
@@ -9,7 +10,13 @@ add_library(ballast_coupling STATIC
   output/VtkSeries.cpp
   output/SeriesTable.cpp
   output/Checkpoint.cpp
-  run/Simulation.cpp)
+  run/Simulation.cpp
+  resolved/mapping/SphereMapping.cpp
+  resolved/momentum_exchange/MomentumExchange.cpp
+  resolved/reconstruction/Refill.cpp
+  resolved/lubrication/Lubrication.cpp
+  resolved/drag/FixedSphereDrag.cpp
+  resolved/ResolvedCoupling.cpp)
 target_include_directories(ballast_coupling PUBLIC ${PROJECT_SOURCE_DIR} ${HDF5_INCLUDE_DIRS})
-target_link_libraries(ballast_coupling PUBLIC ballast_lbm tomlplusplus::tomlplusplus nlohmann_json::nlohmann_json
+target_link_libraries(ballast_coupling PUBLIC ballast_lbm ballast_dem tomlplusplus::tomlplusplus Eigen3::Eigen nlohmann_json::nlohmann_json
   VTK::IOXML ${HDF5_LIBRARIES})

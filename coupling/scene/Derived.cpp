@@ -40,18 +40,23 @@ Derived derive(const Scene& s) {
   const double uMax = std::max(std::abs(s.inlet.maximum(s.endTime_s)) * peakProfile(s), 1e-12);
   const double dt = s.dt_s > 0.0 ? s.dt_s : s.targetMach / std::sqrt(3.0) * dx / uMax;
   d.units = {dx, dt, s.fluid.density_kg_m3};
-  d.steps = (long long)std::ceil(s.endTime_s / dt - 1e-9);
+  const double steps = std::ceil(s.endTime_s / dt - 1e-9);
+  if (!(steps <= 1e12))
+    throw CaseError("run.end_time_s / dt = " + fmt(steps) + " steps is more than 1e12: use a larger lattice.dt_s");
+  d.steps = (long long)steps;
+  std::array<double, 3> n{};
   if (s.domain.pipe) {
-    const int nxy = int(std::ceil(s.domain.diameter_m / dx - 1e-9)) + 2;
-    d.cells = {nxy, nxy, std::max(1, int(std::lround(s.domain.height_m / dx)))};
+    n[0] = n[1] = std::ceil(s.domain.diameter_m / dx - 1e-9) + 2;
+    n[2] = std::max(1.0, std::round(s.domain.height_m / dx));
     d.pipeRadiusCells = 0.5 * s.domain.diameter_m / dx;
   } else {
-    for (int a = 0; a < 3; ++a) d.cells[a] = std::max(1, int(std::lround(s.domain.box_m[a] / dx)));
+    for (int a = 0; a < 3; ++a) n[a] = std::max(1.0, std::round(s.domain.box_m[a] / dx));
   }
-  const long long total = (long long)d.cells[0] * d.cells[1] * d.cells[2];
-  if (total > 2000000000LL)
-    throw CaseError("lattice.dx_m = " + fmt(dx) + " gives " + std::to_string(total) +
+  const double total = n[0] * n[1] * n[2];
+  if (!(total <= 2e9) || n[0] > 1e6 || n[1] > 1e6 || n[2] > 1e6)
+    throw CaseError("lattice.dx_m = " + fmt(dx) + " gives " + fmt(total, 4) +
                     " cells, more than one block can index (2e9): use a coarser dx");
+  for (int a = 0; a < 3; ++a) d.cells[a] = int(n[a]);
 
   lbm::FluidModel m = s.model;
   m.wallScheme = s.domain.wall;
@@ -73,7 +78,8 @@ Derived derive(const Scene& s) {
     m.nu = d.units.viscosity(s.fluid.viscosity_Pa_s / rho);
     d.tauNewtonian = d.tauMin = d.tauMax = lbm::UnitConverter::tau(m.nu);
   }
-  for (int a = 0; a < 3; ++a) m.bodyForce[a] = d.units.forceDensity(s.domain.bodyForce_N_m3[a]);
+  for (int a = 0; a < 3; ++a)
+    m.bodyForce[a] = d.units.forceDensity(s.domain.bodyForce_N_m3[a] + rho * s.domain.gravity_m_s2[a]);
   m.rhoOutlet = 1.0 + 3.0 * s.outletPressure_Pa / (rho * std::pow(dx / dt, 2));
   d.model = m;
 

@@ -64,6 +64,7 @@ Domain readDomain(CaseReader& r) {
   d.wall = r.choice("domain.wall", {"staircase", "bouzidi"}, "bouzidi") == "bouzidi" ? lbm::WallScheme::Bouzidi
                                                                                     : lbm::WallScheme::Staircase;
   d.bodyForce_N_m3 = r.vector3("domain.body_force_N_m3", closed(-1e7, 1e7), std::array<double, 3>{0, 0, 0});
+  d.gravity_m_s2 = r.vector3("domain.fluid_gravity_m_s2", closed(-100.0, 100.0), std::array<double, 3>{0, 0, 0});
   return d;
 }
 

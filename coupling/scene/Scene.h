@@ -29,6 +29,7 @@ struct Domain {
   bool flowZ = true;                      // inlet at z = 0 and outlet at the top (else closed/periodic)
   lbm::WallScheme wall = lbm::WallScheme::Bouzidi;   // domain.wall = "staircase" | "bouzidi"
   std::array<double, 3> bodyForce_N_m3{0, 0, 0};      // domain.body_force_N_m3
+  std::array<double, 3> gravity_m_s2{0, 0, 0};        // domain.fluid_gravity_m_s2 (rho g on the fluid)
 };
 
 struct OutputSettings {

@@ -1,13 +1,26 @@
 ballast_test(coupling_tests LABEL unit LIBS ballast_coupling SOURCES
   scene/test_case_reader.cpp
   scene/test_derived.cpp
+  scene/test_case_fuzz.cpp
   run/test_inlet_law.cpp
   run/test_restart.cpp
   run/test_instability.cpp
+  run/test_hydrostatic.cpp
   output/test_output.cpp)
 target_compile_definitions(coupling_tests PRIVATE BALLAST_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
   BALLAST_BINARY="$<TARGET_FILE:ballast>")
 add_dependencies(coupling_tests ballast)
+
+# The resolved route (coupling/resolved/): its own executable, so the slower sphere tests build
+# and run apart from the scene and output tests.
+ballast_test(resolved_tests LABEL unit LIBS ballast_coupling SOURCES
+  resolved/test_periodic_sphere_drag.cpp
+  resolved/test_lubrication.cpp)
+# Fixed-sphere drag and the coupled settling array take ~30-60 s each: label validation (Release
+# only; the sanitizer pass runs the unit label).
+ballast_test(resolved_validation_tests LABEL validation LIBS ballast_coupling SOURCES
+  resolved/test_fixed_sphere_drag.cpp
+  resolved/test_settling_array.cpp)
 
 ballast_test(coupling_hard_case LABEL validation LIBS ballast_coupling SOURCES run/test_hard_case.cpp)
 target_compile_definitions(coupling_hard_case PRIVATE BALLAST_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
@@ -19,5 +32,5 @@ if(PVPYTHON)
     COMMAND ${CMAKE_COMMAND} -E env OMP_NUM_THREADS=2
       sh -c "rm -rf pv_out && $<TARGET_FILE:ballast> run ${PROJECT_SOURCE_DIR}/tests/coupling/output/tiny_pipe.toml --out pv_out -q && ${PVPYTHON} ${PROJECT_SOURCE_DIR}/tests/coupling/output/check_fluid_series.py pv_out"
     WORKING_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR})
-  set_tests_properties(paraview_opens_fluid_series PROPERTIES LABELS unit TIMEOUT 300)
+  set_tests_properties(paraview_opens_fluid_series PROPERTIES LABELS "unit;paraview" TIMEOUT 300)
 endif()

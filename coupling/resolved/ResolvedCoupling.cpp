@@ -1,0 +1,113 @@
+#include "coupling/resolved/ResolvedCoupling.h"
+
+#include <cmath>
+#include <stdexcept>
+
+namespace ballast::coupling {
+
+ResolvedCoupling::ResolvedCoupling(lbm::Fluid& fluid, dem::World& world, ResolvedParams params)
+    : fluid_(fluid), world_(world), p_(std::move(params)), mapping_(fluid) {
+  if (p_.dx_m <= 0.0 || p_.dt_s <= 0.0) throw std::invalid_argument("resolved coupling: dx and dt must be > 0");
+  subcycles_ = p_.subcycles > 0 ? p_.subcycles : int(std::ceil(p_.dt_s / world_.stableTimeStep()));
+  if (p_.dt_s / subcycles_ > world_.stableTimeStep())
+    throw std::invalid_argument("resolved coupling: dt_fluid / subcycles = " + std::to_string(p_.dt_s / subcycles_) +
+                                " s exceeds the DEM's stable time step " + std::to_string(world_.stableTimeStep()) + " s");
+  fluid_.setBoundaryHook([this](lbm::Fluid& f) { load_ = exchangeMomentum(f, spheres_, mapping_.links(), p_.boundary); });
+}
+
+std::vector<LatticeSphere> ResolvedCoupling::latticeSpheres() const {
+  const auto& P = world_.particles();
+  std::vector<LatticeSphere> s(P.size());
+  for (std::size_t i = 0; i < P.size(); ++i)
+    s[i] = {(P.position[i] - p_.origin_m) / p_.dx_m, P.velocity[i] * (p_.dt_s / p_.dx_m), P.angularVelocity[i] * p_.dt_s,
+            P.radius[i] / p_.dx_m};
+  return s;
+}
+
+double ResolvedCoupling::viscosityNear(const Eigen::Vector3d& x) const {
+  const auto& b = fluid_.block();
+  const Eigen::Vector3d g = (x - p_.origin_m) / p_.dx_m;
+  double sum = 0.0;
+  int count = 0;
+  // The cell holding x, else the mean over its fluid neighbours within one cell.
+  for (int r = 0; r <= 1 && count == 0; ++r)
+    for (int dz = -r; dz <= r; ++dz)
+      for (int dy = -r; dy <= r; ++dy)
+        for (int dx = -r; dx <= r; ++dx) {
+          const int l[3] = {int(std::floor(g[0])) - b.origin[0] + dx, int(std::floor(g[1])) - b.origin[1] + dy,
+                            int(std::floor(g[2])) - b.origin[2] + dz};
+          if (!b.isInterior(l[0], l[1], l[2])) continue;
+          const std::size_t i = b.index(l[0], l[1], l[2]);
+          if (fluid_.flags()[i] != lbm::CellType::Fluid) continue;
+          sum += fluid_.cell(i).nu;
+          ++count;
+        }
+  const auto& m = fluid_.model();
+  const double nuLattice = count ? sum / count : (m.powerLaw ? m.nuMin : m.nu);  // closed gap: high shear, floor
+  return p_.fluidDensity_kg_m3 * nuLattice * p_.dx_m * p_.dx_m / p_.dt_s;  // mu = rho nu, nu in dx^2/dt
+}
+
+Eigen::Vector3d ResolvedCoupling::lubricationOn(std::size_t i) const {
+  const auto& P = world_.particles();
+  Eigen::Vector3d F = Eigen::Vector3d::Zero();
+  LubricationParams lp;
+  lp.cutoffGap_m = p_.dx_m;  // the lattice resolves the squeeze flow down to about one cell
+  // Stone-stone: all pairs (the resolved route has few stones; a neighbour list replaces this).
+  for (std::size_t j = 0; j < P.size(); ++j) {
+    if (j == i) continue;
+    const Eigen::Vector3d d = P.position[j] - P.position[i];
+    const double dist = d.norm(), h = dist - P.radius[i] - P.radius[j];
+    if (h >= lp.cutoffGap_m || dist == 0.0) continue;
+    const Eigen::Vector3d n = d / dist;
+    const double aStar = P.radius[i] * P.radius[j] / (P.radius[i] + P.radius[j]);
+    lp.minimumGap_m = p_.lubricationMinGap * aStar;
+    const Eigen::Vector3d mid = P.position[i] + n * (P.radius[i] + 0.5 * h);
+    F += lubricationForce(lp, viscosityNear(mid), aStar, h, (P.velocity[i] - P.velocity[j]).dot(n), n);
+  }
+  for (const dem::Wall& w : p_.walls) {
+    const double h = w.distance(P.position[i]) - P.radius[i];
+    if (h >= lp.cutoffGap_m) continue;
+    const Eigen::Vector3d n = -w.normalTowards(P.position[i]);  // from the stone to the wall
+    lp.minimumGap_m = p_.lubricationMinGap * P.radius[i];
+    const Eigen::Vector3d mid = P.position[i] + n * (P.radius[i] + 0.5 * h);
+    F += lubricationForce(lp, viscosityNear(mid), P.radius[i], h, P.velocity[i].dot(n), n);
+  }
+  return F;
+}
+
+void ResolvedCoupling::step() {
+  spheres_ = latticeSpheres();
+  const MappingChange c = mapping_.map(fluid_, spheres_);
+  if (!mapped_) {  // the first mapping places the stones: not a change caused by motion
+    mapped_ = true;
+    mass_.initialSolidMass = c.massRemoved;
+  } else {
+    mass_.covered += c.covered;
+    mass_.uncovered += c.uncovered;
+    mass_.massRemoved += c.massRemoved;
+    mass_.massAdded += c.massAdded;
+  }
+
+  load_.assign(spheres_.size(), HydroLoad{});
+  fluid_.step();
+
+  const auto& P = world_.particles();
+  const double forceScale = p_.fluidDensity_kg_m3 * std::pow(p_.dx_m, 4) / (p_.dt_s * p_.dt_s);  // rho dx^4 / dt^2
+  const double torqueScale = forceScale * p_.dx_m;
+  const bool average = p_.averageTwoSteps && previousLoad_.size() == load_.size();
+  hydroForce_.assign(P.size(), Eigen::Vector3d::Zero());
+  totalForce_.assign(P.size(), Eigen::Vector3d::Zero());
+  for (std::size_t i = 0; i < P.size(); ++i) {
+    HydroLoad h = load_[i];
+    if (average) h.force = 0.5 * (h.force + previousLoad_[i].force), h.torque = 0.5 * (h.torque + previousLoad_[i].torque);
+    hydroForce_[i] = h.force * forceScale;
+    const double V = 4.0 / 3.0 * M_PI * std::pow(P.radius[i], 3);
+    const Eigen::Vector3d buoyancy = -p_.fluidDensity_kg_m3 * V * p_.gravity_m_s2;  // F_b = -rho_f V g
+    totalForce_[i] = hydroForce_[i] + buoyancy + (p_.lubrication ? lubricationOn(i) : Eigen::Vector3d::Zero());
+    world_.setExternalForce(i, totalForce_[i], h.torque * torqueScale);
+  }
+  previousLoad_ = load_;
+  for (int s = 0; s < subcycles_; ++s) world_.step(p_.dt_s / subcycles_);
+}
+
+}  // namespace ballast::coupling

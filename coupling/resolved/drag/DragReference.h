@@ -1,0 +1,29 @@
+#pragma once
+// Reference drag coefficients of a single sphere in an unbounded stream, for the calibration runs.
+#include <cmath>
+
+namespace ballast::coupling {
+
+// Schiller & Naumann (1933): Cd = 24/Re (1 + 0.15 Re^0.687), Re < 1000 (Clift, Grace & Weber 1978).
+inline double schillerNaumannCd(double re) { return 24.0 / re * (1.0 + 0.15 * std::pow(re, 0.687)); }
+
+// Creeping-flow drag correction of a sphere in a power-law fluid, Cd = 24/Re_PL X(n), Re_PL =
+// rho U^(2-n) d^n / K (Kawase & Ulbrecht, Chem. Eng. Commun. 8 (1981) 213, as quoted by Chhabra,
+// "Bubbles, drops and particles in non-Newtonian fluids", 2nd ed. 2007, Ch. 3):
+//   X(n) = 3^((3n-3)/2) (33n^5 - 64n^4 - 11n^3 + 97n^2 + 16n) / (4 n^2 (n+1)(n+2)(2n+1)).
+// It is an approximate (variational) solution: X(1) = 71/72, and it overestimates X for n < 0.5.
+inline double kawaseUlbrechtX(double n) {
+  const double poly = 33 * std::pow(n, 5) - 64 * std::pow(n, 4) - 11 * std::pow(n, 3) + 97 * n * n + 16 * n;
+  return std::pow(3.0, 1.5 * (n - 1.0)) * poly / (4.0 * n * n * (n + 1.0) * (n + 2.0) * (2.0 * n + 1.0));
+}
+
+// Reference used in the table: Schiller-Naumann for n = 1; for n < 1 the creeping-flow factor X(n)
+// times the Newtonian inertial factor (1 + 0.15 Re^0.687) with Re = Re_PL -- an engineering
+// combination (as in Kawase & Moo-Young's approach of superposing creeping and inertial terms),
+// not a fitted correlation: docs/resolved.md states its uncertainty.
+inline double referenceCd(double re, double n) {
+  if (n == 1.0) return schillerNaumannCd(re);
+  return 24.0 / re * kawaseUlbrechtX(n) * (1.0 + 0.15 * std::pow(re, 0.687));
+}
+
+}  // namespace ballast::coupling

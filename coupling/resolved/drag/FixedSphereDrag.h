@@ -1,0 +1,44 @@
+#pragma once
+// Drag calibration: one fixed sphere in a uniform stream (the `ballast drag` command).
+// Domain: W x W x L cells, periodic in x and y (a square array of spheres of pitch W, i.e. a
+// blockage (D/W)^2 per cell of the array), velocity inlet at z = 0 with the uniform stream U,
+// pressure outlet at z = L; the sphere centre sits at (W/2, W/2, L/3). The drag is the momentum
+// exchange force averaged over the last averaging window once it has settled.
+//   Cd = 2 F_z / (rho U^2 pi D^2 / 4),  Re = rho U D / mu (Newtonian), Re_PL = rho U^(2-n) D^n / K.
+#include <string>
+#include <vector>
+
+#include "coupling/resolved/momentum_exchange/MomentumExchange.h"
+
+namespace ballast::coupling {
+
+struct DragCase {
+  double re = 10.0;
+  double n = 1.0;                 // power-law index (1: Newtonian)
+  double cellsPerDiameter = 16.0;
+  double widthDiameters = 8.0;    // W / D
+  double lengthDiameters = 12.0;  // L / D
+  double maxVelocity = 0.08;      // lattice inlet speed cap (Mach 0.14)
+  double targetNu = 0.1;          // preferred lattice viscosity (sets U at low Re)
+  bool les = false;               // Smagorinsky (needed at Re ~ 1000)
+  SphereBoundary boundary = SphereBoundary::Bouzidi;
+  double flowThroughs = 3.0;      // minimum run length in L / U
+  double tolerance = 2e-3;        // relative change of the window-mean drag that counts as steady
+  long maxSteps = 200000;
+};
+
+struct DragResult {
+  double cd = 0.0, referenceCd = 0.0, error = 0.0;  // error = cd / referenceCd - 1
+  double blockage = 0.0;                            // (D / W)^2
+  double latticeU = 0.0, latticeNu = 0.0;           // Newtonian nu, or K for power law
+  long steps = 0;
+  bool converged = false;
+  double wallSeconds = 0.0;
+};
+
+DragResult runFixedSphereDrag(const DragCase& c);
+
+// Writes "Re,n,cells_per_diameter,Cd,reference_Cd,error,blockage,steps,wall_s" (atomic rename).
+void writeDragTable(const std::string& path, const std::vector<DragCase>& cases, const std::vector<DragResult>& results);
+
+}  // namespace ballast::coupling

@@ -1,0 +1,29 @@
+#pragma once
+// A sphere as the lattice sees it: lattice units, positions in global cell coordinates (cell
+// centres at i + 1/2).
+#include <Eigen/Core>
+#include <Eigen/Geometry>  // cross()
+
+#include "lbm/grid/Block.h"
+
+namespace ballast::coupling {
+
+struct LatticeSphere {
+  Eigen::Vector3d centre;    // cells
+  Eigen::Vector3d velocity;  // cells / step
+  Eigen::Vector3d omega;     // rad / step
+  double radius = 0.0;       // cells
+};
+
+// Velocity of the sphere surface at point x (cells): v + omega x (x - centre).
+inline Eigen::Vector3d surfaceVelocity(const LatticeSphere& s, const Eigen::Vector3d& x) {
+  return s.velocity + s.omega.cross(x - s.centre);
+}
+
+// Centre of cell i of block b in global cell coordinates.
+inline Eigen::Vector3d cellCentre(const lbm::Block& b, std::size_t i) {
+  const auto c = b.coords(i);
+  return {c[0] + b.origin[0] + 0.5, c[1] + b.origin[1] + 0.5, c[2] + b.origin[2] + 0.5};
+}
+
+}  // namespace ballast::coupling

@@ -1,0 +1,86 @@
+#include "coupling/resolved/mapping/SphereMapping.h"
+
+#include "coupling/resolved/reconstruction/Refill.h"
+
+#include <algorithm>
+#include <cmath>
+
+namespace ballast::coupling {
+
+namespace {
+// Smallest t in (0, 1] with |p + t c - X| = r, p outside the sphere.
+double linkFraction(const Eigen::Vector3d& p, const Eigen::Vector3d& c, const Eigen::Vector3d& X, double r) {
+  const Eigen::Vector3d d = p - X;
+  const double a = c.squaredNorm(), b = d.dot(c), cc = d.squaredNorm() - r * r;
+  const double disc = std::max(0.0, b * b - a * cc);
+  return std::clamp((-b - std::sqrt(disc)) / a, 1e-6, 1.0);
+}
+
+}  // namespace
+
+SphereMapping::SphereMapping(const lbm::Fluid& fluid) : owner_(fluid.block().cellCount(), -1) {}
+
+MappingChange SphereMapping::map(lbm::Fluid& fluid, const std::vector<LatticeSphere>& spheres) {
+  const auto& b = fluid.block();
+  const lbm::LatticeInfo L = fluid.lattice();
+  MappingChange change;
+  std::vector<std::int32_t> next(owner_.size(), -1);
+  for (std::size_t k = 0; k < spheres.size(); ++k) {
+    const auto& s = spheres[k];
+    int lo[3], hi[3];
+    for (int a = 0; a < 3; ++a) {
+      lo[a] = std::max(-1, int(std::floor(s.centre[a] - s.radius)) - b.origin[a]);
+      hi[a] = std::min(b.size[a], int(std::ceil(s.centre[a] + s.radius)) - b.origin[a]);
+    }
+    for (int z = lo[2]; z <= hi[2]; ++z)
+      for (int y = lo[1]; y <= hi[1]; ++y)
+        for (int x = lo[0]; x <= hi[0]; ++x) {
+          const std::size_t i = b.index(x, y, z);
+          const lbm::CellType t = fluid.flags()[i];
+          if (t != lbm::CellType::Fluid && owner_[i] < 0) continue;  // walls, inlet, ... stay
+          if ((cellCentre(b, i) - s.centre).squaredNorm() < s.radius * s.radius) next[i] = std::int32_t(k);
+        }
+  }
+  // Covered and uncovered cells.
+  for (std::size_t i = 0; i < owner_.size(); ++i) {
+    if (next[i] >= 0 && owner_[i] < 0) {
+      ++change.covered;
+      for (int q = 0; q < L.Q; ++q) change.massRemoved += fluid.population(q, i);
+      fluid.setCellType(i, lbm::CellType::Solid);
+    }
+  }
+  const auto previous = owner_;
+  owner_ = next;
+  const auto isFree = [&](std::size_t nb) {
+    return fluid.flags()[nb] == lbm::CellType::Fluid && owner_[nb] < 0 && previous[nb] < 0;  // not refilled this step
+  };
+  for (std::size_t i = 0; i < owner_.size(); ++i) {
+    if (previous[i] >= 0 && owner_[i] < 0) {
+      ++change.uncovered;
+      fluid.setCellType(i, lbm::CellType::Fluid);
+      const std::size_t k = std::size_t(previous[i]);  // sphere indices persist between steps
+      const LatticeSphere resting{cellCentre(b, i), Eigen::Vector3d::Zero(), Eigen::Vector3d::Zero(), 0.0};
+      refillCell(fluid, i, k < spheres.size() ? spheres[k] : resting, isFree);  // a removed sphere: at rest
+      for (int q = 0; q < L.Q; ++q) change.massAdded += fluid.population(q, i);
+    }
+  }
+  // Links from fluid cells into sphere cells.
+  links_.clear();
+  for (std::size_t i = 0; i < owner_.size(); ++i) {
+    if (owner_[i] < 0) continue;
+    for (int q = 1; q < L.Q; ++q) {
+      const std::size_t f = i - b.offset(L.c[q]);  // fluid cell whose link along c_q ends in i
+      if (fluid.flags()[f] != lbm::CellType::Fluid || !b.isInterior(b.coords(f)[0], b.coords(f)[1], b.coords(f)[2]))
+        continue;
+      const auto& s = spheres[std::size_t(owner_[i])];
+      const Eigen::Vector3d c(L.c[q][0], L.c[q][1], L.c[q][2]);
+      links_.push_back({std::uint32_t(f), std::uint8_t(q), owner_[i], linkFraction(cellCentre(b, f), c, s.centre, s.radius)});
+    }
+  }
+  std::sort(links_.begin(), links_.end(), [](const SphereLink& a, const SphereLink& b) {
+    return a.cell != b.cell ? a.cell < b.cell : a.q < b.q;
+  });
+  return change;
+}
+
+}  // namespace ballast::coupling

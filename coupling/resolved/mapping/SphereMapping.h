@@ -1,0 +1,42 @@
+#pragma once
+// Maps resolved spheres onto the lattice every step (the waLBerla "mapping" job): cells whose
+// centre lies inside a sphere become Solid and belong to it; cells a sphere leaves become fluid
+// again through a refill; and the fluid-to-sphere links are found with the exact wall fraction.
+// Lattice units throughout: positions in global cell coordinates (cell centres at i + 1/2).
+#include <cstdint>
+#include <vector>
+
+#include "coupling/resolved/mapping/LatticeSphere.h"
+#include "lbm/Fluid.h"
+
+namespace ballast::coupling {
+
+struct SphereLink {
+  std::uint32_t cell;  // fluid cell
+  std::uint8_t q;      // direction into the sphere
+  std::int32_t sphere; // index into the sphere list
+  double delta;        // wall fraction along the link, (0, 1]
+};
+
+struct MappingChange {
+  std::size_t covered = 0, uncovered = 0;
+  double massRemoved = 0.0, massAdded = 0.0;  // lattice mass of covered / refilled cells
+};
+
+class SphereMapping {
+ public:
+  explicit SphereMapping(const lbm::Fluid& fluid);
+
+  // Re-maps all spheres; refills uncovered cells (reconstruction/Refill.h) and reports the mass
+  // the covered cells held and the mass the refill created.
+  MappingChange map(lbm::Fluid& fluid, const std::vector<LatticeSphere>& spheres);
+  const std::vector<SphereLink>& links() const { return links_; }
+  // Owning sphere of a cell, or -1.
+  int owner(std::size_t cell) const { return owner_[cell]; }
+
+ private:
+  std::vector<std::int32_t> owner_;
+  std::vector<SphereLink> links_;
+};
+
+}  // namespace ballast::coupling

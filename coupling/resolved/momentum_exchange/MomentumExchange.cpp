@@ -1,0 +1,39 @@
+#include "coupling/resolved/momentum_exchange/MomentumExchange.h"
+
+namespace ballast::coupling {
+
+std::vector<HydroLoad> exchangeMomentum(lbm::Fluid& fluid, const std::vector<LatticeSphere>& spheres,
+                                        const std::vector<SphereLink>& links, SphereBoundary scheme) {
+  const auto& b = fluid.block();
+  const lbm::LatticeInfo L = fluid.lattice();
+  std::vector<HydroLoad> load(spheres.size());
+  const double rho0 = 1.0;
+  for (const SphereLink& l : links) {
+    const int q = l.q, o = L.opp[q];
+    const Eigen::Vector3d c(L.c[q][0], L.c[q][1], L.c[q][2]);
+    const auto g = b.coords(l.cell);
+    const Eigen::Vector3d x(g[0] + b.origin[0] + 0.5, g[1] + b.origin[1] + 0.5, g[2] + b.origin[2] + 0.5);
+    const LatticeSphere& s = spheres[std::size_t(l.sphere)];
+    const Eigen::Vector3d xw = x + l.delta * c;
+    const Eigen::Vector3d uw = surfaceVelocity(s, xw);
+    const double moving = 6.0 * L.w[q] * rho0 * c.dot(uw);
+    const double fq = fluid.population(q, l.cell);
+    double bounced = fq - moving;
+    if (scheme == SphereBoundary::Bouzidi) {
+      const double d = l.delta;
+      const std::size_t behind = l.cell - b.offset(L.c[q]);
+      if (d >= 0.5)
+        bounced = (fq + (2.0 * d - 1.0) * fluid.population(o, l.cell) - moving) / (2.0 * d);
+      else if (fluid.flags()[behind] == lbm::CellType::Fluid)
+        bounced = 2.0 * d * fq + (1.0 - 2.0 * d) * fluid.population(q, behind) - moving;
+    }
+    fluid.setPopulation(o, l.cell + b.offset(L.c[q]), bounced);
+    const Eigen::Vector3d dF = fq * (c - uw) - bounced * (-c - uw);
+    HydroLoad& h = load[std::size_t(l.sphere)];
+    h.force += dF;
+    h.torque += (xw - s.centre).cross(dF);
+  }
+  return load;
+}
+
+}  // namespace ballast::coupling

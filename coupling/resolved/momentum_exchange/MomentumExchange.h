@@ -1,0 +1,31 @@
+#pragma once
+// Moving-wall bounce-back on sphere links and the hydrodynamic force and torque by momentum
+// exchange (the waLBerla "momentum_exchange_method" job). For link (x, q) into sphere k with wall
+// velocity u_w at the wall point x_w = x + delta c_q:
+//   simple:  f_opp(x, t+1) = f*_q(x) - 2 w_q rho0 (c_q.u_w)/cs2                 (Ladd 1994)
+//   Bouzidi: delta <  1/2: 2 delta f*_q(x) + (1 - 2 delta) f*_q(x - c_q) - 2 w_q rho0 (c_q.u_w)/cs2
+//            delta >= 1/2: [f*_q(x) + (2 delta - 1) f*_opp(x) - 2 w_q rho0 (c_q.u_w)/cs2] / (2 delta)
+//                                                                (Bouzidi et al. 2001; Lallemand & Luo 2003)
+// and the Galilean-invariant exchanged momentum (Wen et al. 2014, Eq. 16):
+//   dF = f*_q(x) (c_q - u_w) - f_opp(x, t+1) (c_opp - u_w),   dT = (x_w - X) x dF.
+#include <Eigen/Core>
+#include <vector>
+
+#include "coupling/resolved/mapping/SphereMapping.h"
+#include "lbm/Fluid.h"
+
+namespace ballast::coupling {
+
+enum class SphereBoundary { Simple, Bouzidi };
+
+struct HydroLoad {
+  Eigen::Vector3d force = Eigen::Vector3d::Zero();   // lattice units (momentum per step)
+  Eigen::Vector3d torque = Eigen::Vector3d::Zero();
+};
+
+// Applies the bounce-back of every link and returns the force and torque per sphere. Serial in a
+// fixed link order, so the sums are deterministic.
+std::vector<HydroLoad> exchangeMomentum(lbm::Fluid& fluid, const std::vector<LatticeSphere>& spheres,
+                                        const std::vector<SphereLink>& links, SphereBoundary scheme);
+
+}  // namespace ballast::coupling
