@@ -18,7 +18,8 @@ if(BALLAST_NATIVE AND NOT BALLAST_SANITIZE)
   add_compile_options(-march=native)
 endif()
 if(BALLAST_SANITIZE)
-  add_compile_options(-fsanitize=address,undefined -fno-omit-frame-pointer -fno-sanitize-recover=all)
+  # -O1: the fully inlined kernels take minutes per file to instrument at -O2.
+  add_compile_options(-O1 -fsanitize=address,undefined -fno-omit-frame-pointer -fno-sanitize-recover=all)
   add_link_options(-fsanitize=address,undefined)
 endif()
 
