@@ -174,14 +174,15 @@ struct StreamCollide {
   }
 
  private:
-  // Cells [i, i + n) of one row, all Fluid, ordinary stores. flatten: cell(), the collision and
-  // the relaxation must be inlined into the simd loop for it to vectorise; the q loops are fully
-  // unrolled (GCC unroll) so that the loop over cells is the vectorised one.
-  [[gnu::flatten]] void cells(const Streams& s, std::size_t i, int n, double* shearRate) const {
+  // Cells [i, i + n) of one row, all Fluid, ordinary stores to dst[q][0 .. n). flatten: cell(),
+  // the collision and the relaxation must be inlined into the simd loop for it to vectorise; the
+  // q loops are fully unrolled (GCC unroll) so that the loop over cells is the vectorised one.
+  [[gnu::flatten]] void collideInto(const Streams& s, std::size_t i, int n, T* const* dst,
+                                    double* shearRate) const {
     const T* in[L::Q];  // local copies, invariant in the loop
     T* out[L::Q];
 #pragma GCC unroll 32
-    for (int q = 0; q < L::Q; ++q) in[q] = s.in[q] + i, out[q] = s.out[q] + i;
+    for (int q = 0; q < L::Q; ++q) in[q] = s.in[q] + i, out[q] = dst[q];
 #pragma GCC ivdep
     for (int k = 0; k < n; ++k) {
       double f[L::Q];
@@ -193,21 +194,18 @@ struct StreamCollide {
     }
   }
 
-  // Cells [i, i + m) into buf (m <= chunk), ordinary stores to the L1-resident buffer.
-  [[gnu::flatten]] void collideToBuffer(const Streams& s, std::size_t i, int m, T (*buf)[chunk],
-                                        double* shearRate) const {
-    const T* in[L::Q];
-#pragma GCC unroll 32
-    for (int q = 0; q < L::Q; ++q) in[q] = s.in[q] + i;
-#pragma GCC ivdep
-    for (int k = 0; k < m; ++k) {
-      double f[L::Q];
-#pragma GCC unroll 32
-      for (int q = 0; q < L::Q; ++q) f[q] = in[q][k];
-      cell(i + k, f, shearRate);
-#pragma GCC unroll 32
-      for (int q = 0; q < L::Q; ++q) buf[q][k] = T(f[q]);
-    }
+  // Into the destination lattice itself.
+  void cells(const Streams& s, std::size_t i, int n, double* shearRate) const {
+    T* dst[L::Q];
+    for (int q = 0; q < L::Q; ++q) dst[q] = s.out[q] + i;
+    collideInto(s, i, n, dst, shearRate);
+  }
+
+  // Into the L1-resident buffer (m <= chunk).
+  void collideToBuffer(const Streams& s, std::size_t i, int m, T (*buf)[chunk], double* shearRate) const {
+    T* dst[L::Q];
+    for (int q = 0; q < L::Q; ++q) dst[q] = buf[q];
+    collideInto(s, i, m, dst, shearRate);
   }
 
   // The same as cells(), with the whole destination lines written by streaming stores.
