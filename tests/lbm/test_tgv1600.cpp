@@ -29,7 +29,9 @@ TEST(TaylorGreen1600, Smagorinsky32StableThroughT20) {
   // pressure field: 1e-4 of E_k(0) per sample allowed).
   // Checked after that transient, t* >= 2.
   for (std::size_t i = 1; i < r.ek.size(); ++i)
-    if (r.t[i - 1] >= 2.0) EXPECT_LT(r.ek[i], r.ek[i - 1] + 1.25e-5) << "t*=" << r.t[i];
+    if (r.t[i - 1] >= 2.0) {
+      EXPECT_LT(r.ek[i], r.ek[i - 1] + 1.25e-5) << "t*=" << r.t[i];
+    }
   EXPECT_LT(r.ek.back(), 0.05);  // DNS: E_k(20) ~ 0.02; a frozen (non-decaying) field would fail
   EXPECT_GT(r.ek.back(), 0.0);
 }

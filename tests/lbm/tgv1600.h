@@ -8,6 +8,7 @@
 // Reference for the dissipation rate eps = -dE_k/dt (units U^3/L, E_k = <rho u.u/2>/(rho0 U^2)):
 // DNS peak 0.0127 at t U/L ~ 9 (spectral 512^3, van Rees et al. 2011; Brachet et al. 1983).
 #include <cmath>
+#include <functional>
 #include <numbers>
 #include <optional>
 #include <vector>
@@ -34,8 +35,18 @@ inline double kineticEnergy(const Fluid& f, const Block& b) {
   return e / double(b.interiorCount());
 }
 
+// eps = -dE_k/dt at sample i by central differences (0 at the first and last sample).
+inline double dissipation(const Result& r, std::size_t i) {
+  if (i == 0 || i + 1 >= r.t.size()) return 0.0;
+  return -(r.ek[i + 1] - r.ek[i - 1]) / (r.t[i + 1] - r.t[i - 1]);
+}
+
+// Called after every sample with (step, t*, E_k / U^2), e.g. for a progress line.
+using SampleHook = std::function<void(long, double, double)>;
+
 // U: lattice velocity; sample: convective time between samples.
-inline Result run(FluidModel m, int N, double U, double Re, double tEnd, double sample) {
+inline Result run(FluidModel m, int N, double U, double Re, double tEnd, double sample,
+                  const SampleHook& onSample = {}) {
   const double L = N / (2.0 * std::numbers::pi), k = 1.0 / L;
   m.nu = U * L / Re;
   Box box({N, N, N}, {true, true, true});
@@ -59,9 +70,10 @@ inline Result run(FluidModel m, int N, double U, double Re, double tEnd, double 
     if (r.instability) break;
     r.t.push_back(s / tc);
     r.ek.push_back(kineticEnergy(*fluid, b) / (U * U));
+    if (onSample) onSample(s, r.t.back(), r.ek.back());
   }
   for (std::size_t i = 1; i + 1 < r.t.size(); ++i) {
-    const double eps = -(r.ek[i + 1] - r.ek[i - 1]) / (r.t[i + 1] - r.t[i - 1]);
+    const double eps = dissipation(r, i);
     if (eps > r.peak) r.peak = eps, r.tPeak = r.t[i];
   }
   return r;
