@@ -1,8 +1,16 @@
 #pragma once
-// Reference drag coefficients of a single sphere in an unbounded stream, for the calibration runs.
+// Reference drag laws for the calibration runs: a single sphere in an unbounded stream, and the
+// Stokes drag of a periodic sphere array.
 #include <cmath>
 
 namespace ballast::coupling {
+
+// Stokes drag of a simple cubic array of spheres at solid fraction c relative to one sphere,
+// F = 6 pi mu a U K(c), U the superficial velocity (Sangani & Acrivos 1982 fit to Hasimoto 1959).
+inline double sphereArrayStokesFactor(double c) {
+  return 1.0 / (1.0 - 1.7601 * std::cbrt(c) + c - 1.5593 * c * c + 3.9799 * std::pow(c, 8.0 / 3.0) -
+                3.0734 * std::pow(c, 10.0 / 3.0));
+}
 
 // Schiller & Naumann (1933): Cd = 24/Re (1 + 0.15 Re^0.687), Re < 1000 (Clift, Grace & Weber 1978).
 inline double schillerNaumannCd(double re) { return 24.0 / re * (1.0 + 0.15 * std::pow(re, 0.687)); }

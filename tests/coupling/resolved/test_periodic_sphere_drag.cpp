@@ -14,6 +14,8 @@
 
 #include <cmath>
 
+#include "BoxMomentum.h"
+#include "coupling/resolved/drag/DragReference.h"
 #include "coupling/resolved/mapping/SphereMapping.h"
 #include "coupling/resolved/momentum_exchange/MomentumExchange.h"
 #include "lbm/geometry/Box.h"
@@ -35,8 +37,7 @@ DragResult arrayDrag(SphereBoundary scheme) {
   m.bodyForce = {0.0, 0.0, g};
   auto fluid = lbm::makeFluid(m, box, lbm::Block({L, L, L}));
   const double c = 4.0 / 3.0 * M_PI * a * a * a / (double(L) * L * L);
-  const double K = 1.0 / (1.0 - 1.7601 * std::cbrt(c) + c - 1.5593 * c * c + 3.9799 * std::pow(c, 8.0 / 3.0) -
-                          3.0734 * std::pow(c, 10.0 / 3.0));
+  const double K = sphereArrayStokesFactor(c);
   const double Vf0 = double(L) * L * L * (1.0 - c);
   const double uStart = g * Vf0 / (6.0 * M_PI * nu * a * K) / (1.0 - c);  // interstitial mean at steady state
   fluid->initialize([uStart](std::array<int, 3>, double& rho, std::array<double, 3>& u) { rho = 1.0; u = {0, 0, uStart}; });
@@ -46,32 +47,16 @@ DragResult arrayDrag(SphereBoundary scheme) {
   mapping.map(*fluid, spheres);
   std::vector<HydroLoad> load;
   fluid->setBoundaryHook([&](lbm::Fluid& f) { load = exchangeMomentum(f, spheres, mapping.links(), scheme); });
-  // Fluid momentum (z), as the kernel defines it (with the half-force shift), and fluid cells.
-  const auto momentum = [&](std::size_t& fluidCells) {
-    double pz = 0.0;
-    fluidCells = 0;
-    const auto& b = fluid->block();
-    for (int z = 0; z < L; ++z)
-      for (int y = 0; y < L; ++y)
-        for (int x = 0; x < L; ++x) {
-          const std::size_t i = b.index(x, y, z);
-          if (fluid->flags()[i] != lbm::CellType::Fluid) continue;
-          const auto cs = fluid->cell(i);
-          pz += cs.rho * cs.u[2];
-          ++fluidCells;
-        }
-    return pz;
-  };
   for (int s = 0; s < 2000; ++s) fluid->step();
   std::size_t fluidCells = 0;
-  const double p0 = momentum(fluidCells);
+  const double p0 = test::fluidMomentumZ(*fluid, &fluidCells);
   const int window = 200;
   double impulse = 0.0;
   for (int s = 0; s < window; ++s) {
     fluid->step();
     impulse += load[0].force[2];
   }
-  const double p1 = momentum(fluidCells);
+  const double p1 = test::fluidMomentumZ(*fluid, &fluidCells);
   const double U = p1 / (double(L) * L * L);  // superficial velocity
   const double F = load[0].force[2];
   return {impulse, g * double(fluidCells) * window - (p1 - p0), F / (6.0 * M_PI * nu * a * U * K)};

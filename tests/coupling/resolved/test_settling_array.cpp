@@ -13,7 +13,9 @@
 
 #include <cmath>
 
+#include "BoxMomentum.h"
 #include "coupling/resolved/ResolvedCoupling.h"
+#include "coupling/resolved/drag/DragReference.h"
 #include "lbm/geometry/Box.h"
 
 using namespace ballast;
@@ -53,22 +55,12 @@ SettlingResult settle(SphereBoundary scheme) {
   for (int step = 0; step < 3000; ++step) coupling.step();
 
   // Mean fluid velocity over the box (solid cells count as zero), then the slip.
-  double jz = 0.0;
-  const auto& b = fluid->block();
-  for (int z = 0; z < L; ++z)
-    for (int y = 0; y < L; ++y)
-      for (int x = 0; x < L; ++x) {
-        const std::size_t i = b.index(x, y, z);
-        if (fluid->flags()[i] != lbm::CellType::Fluid) continue;
-        const auto c = fluid->cell(i);
-        jz += c.rho * c.u[2];
-      }
+  const double jz = test::fluidMomentumZ(*fluid);
   const double c = V / (double(L) * L * L);
   const double uFluidSuperficial = jz / (double(L) * L * L);          // (1 - c) <u_f>
   const double vs = world.particles().velocity[0].z() * dt / dx;      // lattice units
   const double slip = uFluidSuperficial - (1.0 - c) * vs;             // (1 - c)(<u_f> - V_s)
-  const double K = 1.0 / (1.0 - 1.7601 * std::cbrt(c) + c - 1.5593 * c * c + 3.9799 * std::pow(c, 8.0 / 3.0) -
-                          3.0734 * std::pow(c, 10.0 / 3.0));
+  const double K = sphereArrayStokesFactor(c);
   const double reference = (rhoS / rhoF - 1.0) * V * gLattice / (6.0 * M_PI * nu * aCells * K);
   const auto& mr = coupling.massReport();
   std::printf("settling array, %s: V_s = %.3e, slip = %.4e, reference %.4e (ratio %.4f); covered %zu, uncovered %zu, "
