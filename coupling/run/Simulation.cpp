@@ -73,19 +73,10 @@ void Simulation::sample() {
   const auto& units = derived_.units;
   const auto& b = fluid_->block();
   const double toKgS = units.rho * units.dx * units.dx * units.dx / units.dt;  // lattice mass flux -> kg/s
-  double umax = 0.0;
-  for (int z = 0; z < b.size[2]; ++z)
-    for (int y = 0; y < b.size[1]; ++y)
-      for (int x = 0; x < b.size[0]; ++x) {
-        const std::size_t i = b.index(x, y, z);
-        if (fluid_->flags()[i] != lbm::CellType::Fluid) continue;
-        const auto s = fluid_->cell(i);
-        umax = std::max(umax, std::sqrt(s.u[0] * s.u[0] + s.u[1] * s.u[1] + s.u[2] * s.u[2]));
-      }
-  const auto bounds = lbm::countViscosityBounds(*fluid_);
+  const auto stats = lbm::fluidStatistics(*fluid_);
   series_.add({double(fluid_->steps()), time(), scene_.inlet(time()), fluid_->massFluxZ(0) * toKgS,
                fluid_->massFluxZ(b.size[2] - 1) * toKgS, fluid_->totalMass() * units.rho * std::pow(units.dx, 3),
-               units.velocityToSI(umax), double(bounds.atFloor), double(bounds.atCap)});
+               units.velocityToSI(stats.maxSpeed), double(stats.atFloor), double(stats.atCap)});
 }
 
 void Simulation::writeVtk() {

@@ -1,5 +1,8 @@
 #include "lbm/io/FluidVtk.h"
 
+#include <algorithm>
+#include <cmath>
+
 #include <vtkDoubleArray.h>
 #include <vtkPointData.h>
 #include <vtkUnsignedCharArray.h>
@@ -60,8 +63,8 @@ vtkSmartPointer<vtkImageData> fluidToVtk(const Fluid& fluid, const UnitConverter
   return image;
 }
 
-ViscosityBounds countViscosityBounds(const Fluid& fluid) {
-  ViscosityBounds c;
+FluidStatistics fluidStatistics(const Fluid& fluid) {
+  FluidStatistics c;
   const FluidModel& m = fluid.model();
   const Block& b = fluid.block();
   for (int z = 0; z < b.size[2]; ++z)
@@ -70,8 +73,9 @@ ViscosityBounds countViscosityBounds(const Fluid& fluid) {
         const std::size_t i = b.index(x, y, z);
         if (fluid.flags()[i] != CellType::Fluid) continue;
         ++c.fluidCells;
-        if (!m.powerLaw) continue;
         const CellState s = fluid.cell(i);
+        c.maxSpeed = std::max(c.maxSpeed, std::sqrt(s.u[0] * s.u[0] + s.u[1] * s.u[1] + s.u[2] * s.u[2]));
+        if (!m.powerLaw) continue;
         const double nuMolecular = m.les ? s.nu - m.smagorinsky * m.smagorinsky * s.gammaDot : s.nu;
         if (nuMolecular <= m.nuMin * (1.0 + 1e-9)) ++c.atFloor;
         if (nuMolecular >= m.nuMax * (1.0 - 1e-9)) ++c.atCap;

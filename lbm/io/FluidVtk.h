@@ -14,10 +14,12 @@ namespace ballast::lbm {
 
 vtkSmartPointer<vtkImageData> fluidToVtk(const Fluid& fluid, const UnitConverter& units);
 
-// Fluid cells whose apparent viscosity sits at the floor or at the cap (power-law fluids).
-struct ViscosityBounds {
+// One pass over the fluid cells: their count, the largest speed (lattice units), and how many sit
+// with their apparent viscosity at the floor or at the cap (power-law fluids).
+struct FluidStatistics {
   std::size_t fluidCells = 0, atFloor = 0, atCap = 0;
+  double maxSpeed = 0.0;
 };
-ViscosityBounds countViscosityBounds(const Fluid& fluid);
+FluidStatistics fluidStatistics(const Fluid& fluid);
 
 }  // namespace ballast::lbm
