@@ -2,6 +2,7 @@
 # sampling, checkpoint state), lbm/units/UnitConverter.h, lbm/inlet/InletLaw.h, lbm/io/FluidVtk.h.
 add_library(ballast_lbm STATIC
   Fluid.cpp
+  turbulence/KEpsilonTransport.cpp
   geometry/Voxelize.cpp
   inlet/InletLaw.cpp
   io/FluidVtk.cpp

@@ -18,6 +18,7 @@
 #include "lbm/geometry/Geometry.h"
 #include "lbm/grid/Block.h"
 #include "lbm/grid/CellFlags.h"
+#include "lbm/turbulence/KEpsilonTransport.h"
 
 namespace ballast::lbm {
 
@@ -40,6 +41,8 @@ struct FluidModel {
   // Smagorinsky LES.
   bool les = false;
   double smagorinsky = 0.17;
+  // RANS: standard k-epsilon with wall functions, or Lam-Bremhorst low-Reynolds (exclusive with LES).
+  RansSettings rans;
   // Boundaries.
   WallScheme wallScheme = WallScheme::Staircase;
   double rhoOutlet = 1.0;
@@ -108,6 +111,8 @@ class Fluid {
   virtual double* massSource() = 0;
 
   virtual CellState cell(std::size_t index) const = 0;
+  // The k-epsilon fields and statistics when model().rans is on, else null.
+  virtual const KEpsilonTransport* rans() const = 0;
   // Mass flux sum(rho u_z) through the interior plane z (local index).
   virtual double massFluxZ(int z) const = 0;
   virtual double totalMass() const = 0;
@@ -124,8 +129,8 @@ class Fluid {
   virtual void setCellType(std::size_t cell, CellType type) = 0;
   virtual void setBoundaryHook(std::function<void(Fluid&)> hook) = 0;
 
-  // Raw state for checkpoints: both lattices, the shear-rate state and, when volume-averaged, the
-  // force fields of the last step (sampling re-collides with them).
+  // Raw state for checkpoints: both lattices, the shear-rate state, when volume-averaged the force
+  // fields of the last step (sampling re-collides with them), and k, eps, nu_t with RANS.
   virtual std::vector<double> saveState() const = 0;
   virtual void loadState(const std::vector<double>& state, std::int64_t steps) = 0;
 

@@ -34,6 +34,8 @@ template <class L, class T, class Collision, class Viscosity>
 std::unique_ptr<Fluid> withTurbulence(const FluidModel& m, const Geometry& g, const Block& b, Collision c,
                                       Viscosity v) {
   if (m.les) return withForcing<L, T>(m, g, b, c, LocalRelaxation<Viscosity, Smagorinsky>{v, {m.smagorinsky}});
+  if (m.rans.model != RansModel::None)
+    return withForcing<L, T>(m, g, b, c, LocalRelaxation<Viscosity, RansEddyViscosity>{v, {}});
   return withForcing<L, T>(m, g, b, c, LocalRelaxation<Viscosity, NoTurbulence>{v, {}});
 }
 

@@ -3,6 +3,7 @@
 // coupling's moving-boundary code, which needs typed access to populations, include this.
 #include <cmath>
 #include <cstring>
+#include <memory>
 #include <stdexcept>
 #include <utility>
 
@@ -22,6 +23,7 @@ class FluidImpl final : public Fluid {
  public:
   using Kernel = StreamCollide<L, T, Collision, Relaxation, Forcing>;
   static constexpr bool volumeAveraged = std::is_same_v<Forcing, VolumeAveragedForce>;
+  static constexpr bool withRans = Relaxation::TurbulenceModel::observesFlow;
 
   FluidImpl(const FluidModel& m, const Geometry& g, const Block& b, Kernel kernel)
       : model_(m), block_(b), periodic_(g.periodic()), flags_(voxelize(b, g)),
@@ -41,6 +43,17 @@ class FluidImpl final : public Fluid {
       kernel_.forcing.eps = eps_.data();
       kernel_.forcing.mass = mass_.data();
     }
+    if constexpr (withRans) {
+      rans_ = std::make_unique<KEpsilonTransport>(b, links_, L::c, L::w, g, m.rans);
+      auto& t = kernel_.relaxation.turbulence;
+      t.nuT = rans_->eddyViscosity();
+      for (int a = 0; a < 3; ++a) t.velocity[a] = rans_->velocity(a);
+      t.shearRate = rans_->shearRate();
+      t.nuMolecular = rans_->nuMolecular();
+      if constexpr (Relaxation::needsState)
+        rans_->setViscosityLaw([v = kernel_.relaxation.viscosity](double g) { return v.nu(g); });
+      rans_->initialize(0.0);
+    }
   }
 
   const FluidModel& model() const override { return model_; }
@@ -58,22 +71,31 @@ class FluidImpl final : public Fluid {
       for (int q = 0; q < L::Q; ++q) src_(q, i) = dst_(q, i) = T(equilibrium<L>(q, rho, u[0], u[1], u[2]));
     }
     if constexpr (Relaxation::needsState) std::fill(shear_.begin(), shear_.end(), 0.0);
+    if constexpr (withRans) rans_->initialize(meanSpeed());
     steps_ = 0;
   }
 
   void step() override {
     applyPeriodic(block_, periodic_, src_);
-    applyNoSlipWall(block_, flags_, links_.wall, model_.wallScheme, src_);
+    if (rans_)
+      applyNoSlipWall(block_, flags_, links_.wall, rans_->wallScheme(model_.wallScheme), src_, rans_->linkWallVelocity());
+    else
+      applyNoSlipWall(block_, flags_, links_.wall, model_.wallScheme, src_);
     applyVelocityInlet(block_, links_.inlet, inlet_.data(), model_.rhoInlet, src_);
     applyPressureOutlet(block_, links_.outlet, model_.rhoOutlet, src_);
     if (hook_) hook_(*this);
     kernel_(block_, flags_, src_, dst_, shear_.data());
     std::swap(src_, dst_);
+    if constexpr (withRans) rans_->update(flags_, periodic_);
     ++steps_;
   }
   std::int64_t steps() const override { return steps_; }
 
-  void setInletVelocity(std::array<double, 3> u) override { inlet_ = u; }
+  void setInletVelocity(std::array<double, 3> u) override {
+    inlet_ = u;
+    if constexpr (withRans) rans_->setInletVelocity(std::sqrt(u[0] * u[0] + u[1] * u[1] + u[2] * u[2]));
+  }
+  const KEpsilonTransport* rans() const override { return rans_.get(); }
   double* momentumSource(int axis) override {
     if constexpr (volumeAveraged) return source_[axis].data();
     return nullptr;
@@ -89,7 +111,8 @@ class FluidImpl final : public Fluid {
   double* dragVelocity(int axis) override { return volumeAveraged ? ub_[axis].data() : nullptr; }
 
   // Re-collides the pre-collision populations of the last step (they are still in dst_, the
-  // lattice the last step read) without storing, so every derived quantity matches the kernel.
+  // lattice the last step read) without storing, so every derived quantity matches the kernel
+  // (with RANS up to the nu_t update that followed the step).
   CellState cell(std::size_t i) const override {
     const Offsets<L> off(block_);
     double f[L::Q];
@@ -111,7 +134,7 @@ class FluidImpl final : public Fluid {
     const Sym3 Pi = withForcingCorrection(nonEquilibriumStress<L>(f, feq), u, F, ie);
     const double P = shearMeasure(Pi, rho) * ie;
     const double guess = Relaxation::needsState ? shear_[i] : 0.0;
-    Relaxed r = kernel_.relaxation.solve(P, guess);
+    Relaxed r = kernel_.relaxation.solve(P, guess, i);
     if (!Relaxation::shearDependent) r.gammaDot = P / r.tau;
     s.tau = r.tau;
     s.gammaDot = r.gammaDot;
@@ -200,15 +223,21 @@ class FluidImpl final : public Fluid {
 
   double bytesPerCellUpdate() const override {
     return 2.0 * L::Q * sizeof(T) + 1.0 + (Relaxation::needsState ? 16.0 : 0.0) +
-           (volumeAveraged ? 72.0 : 0.0);
+           (volumeAveraged ? 72.0 : 0.0) + (withRans ? 48.0 : 0.0);
   }
 
   // The per-cell state besides the populations, in checkpoint order (empty vectors when unused).
   std::vector<const std::vector<double>*> fields() const {
-    return {&shear_, &source_[0], &source_[1], &source_[2], &ub_[0], &ub_[1], &ub_[2], &beta_, &eps_, &mass_};
+    std::vector<const std::vector<double>*> f;
+    for (std::vector<double>* v : const_cast<FluidImpl*>(this)->fields()) f.push_back(v);
+    return f;
   }
   std::vector<std::vector<double>*> fields() {
-    return {&shear_, &source_[0], &source_[1], &source_[2], &ub_[0], &ub_[1], &ub_[2], &beta_, &eps_, &mass_};
+    std::vector<std::vector<double>*> f = {&shear_, &source_[0], &source_[1], &source_[2], &ub_[0],
+                                           &ub_[1], &ub_[2], &beta_, &eps_, &mass_};
+    if (rans_)
+      for (std::vector<double>* v : rans_->state()) f.push_back(v);
+    return f;
   }
 
   // Typed access for moving boundaries in the coupling library.
@@ -229,6 +258,24 @@ class FluidImpl final : public Fluid {
   std::array<double, 3> inlet_{0.0, 0.0, 0.0};
   std::function<void(Fluid&)> hook_;
   std::int64_t steps_ = 0;
+  std::unique_ptr<KEpsilonTransport> rans_;
+
+  // Mean speed of the fluid cells (the k-epsilon initial intensity refers to it).
+  double meanSpeed() const {
+    double sum = 0.0;
+    long n = 0;
+    for (std::size_t i = 0; i < block_.cellCount(); ++i) {
+      if (flags_[i] != CellType::Fluid) continue;
+      double rho = 0.0, j[3] = {0.0, 0.0, 0.0};
+      for (int q = 0; q < L::Q; ++q) {
+        rho += src_(q, i);
+        for (int a = 0; a < 3; ++a) j[a] += L::c[q][a] * src_(q, i);
+      }
+      sum += std::sqrt(j[0] * j[0] + j[1] * j[1] + j[2] * j[2]) / rho;
+      ++n;
+    }
+    return n ? sum / double(n) : 0.0;
+  }
 };
 
 }  // namespace ballast::lbm

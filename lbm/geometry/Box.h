@@ -1,6 +1,8 @@
 #pragma once
 // A rectangular box: every non-periodic face is a no-slip wall, except that the z faces may be a
 // velocity inlet (bottom) and a pressure outlet (top).
+#include <algorithm>
+
 #include "lbm/geometry/Geometry.h"
 
 namespace ballast::lbm {
@@ -17,6 +19,13 @@ class Box : public Geometry {
     for (int a = 0; a < 3; ++a)
       if (g[a] < 0 || g[a] >= n_[a]) return CellType::Wall;
     return CellType::Fluid;
+  }
+  // The wall faces sit at 0 and n on every axis that is neither periodic nor the inlet/outlet axis.
+  double wallDistance(std::array<double, 3> p) const override {
+    double d = Geometry::wallDistance(p);
+    for (int a = 0; a < 3; ++a)
+      if (!periodic_[a] && !(flowZ_ && a == 2)) d = std::min({d, p[a], n_[a] - p[a]});
+    return d;
   }
 
  private:

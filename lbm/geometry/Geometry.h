@@ -2,6 +2,7 @@
 // What a scene's fluid domain looks like, in global lattice coordinates (cell centres at i + 1/2).
 // The grid asks a geometry to classify cells and, for curved walls, where a link meets the wall.
 #include <array>
+#include <limits>
 
 #include "lbm/grid/CellFlags.h"
 
@@ -21,6 +22,9 @@ class Geometry {
   virtual double wallFraction(std::array<int, 3> /*g*/, const int /*c*/[3]) const { return 0.5; }
   // Inlet velocity at the inlet cell g relative to the mean, before normalisation.
   virtual double inletShape(std::array<int, 3> /*g*/) const { return 1.0; }
+  // Distance (cells) from the point p (global cell units, cell centre g + 1/2) to the nearest
+  // no-slip wall; used by wall functions and low-Reynolds damping. Infinite: no wall.
+  virtual double wallDistance(std::array<double, 3> /*p*/) const { return std::numeric_limits<double>::infinity(); }
 };
 
 }  // namespace ballast::lbm

@@ -38,6 +38,11 @@ class Pipe : public Geometry {
     return std::clamp(t, 1e-6, 1.0);
   }
 
+  double wallDistance(std::array<double, 3> p) const override {
+    const double px = p[0] - 0.5 * n_[0], py = p[1] - 0.5 * n_[1];
+    return radius_ - std::sqrt(px * px + py * py);
+  }
+
   // Developed laminar profile of a power-law fluid, u/u_mean = (3n+1)/(n+1) (1 - r^((n+1)/n))
   // (Bird, Armstrong & Hassager 1987); n = 1 is Hagen-Poiseuille, 2 (1 - r^2).
   double inletShape(std::array<int, 3> g) const override {

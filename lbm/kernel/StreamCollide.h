@@ -168,8 +168,9 @@ struct StreamCollide {
     double P = 0.0;
     // The strain of the interstitial velocity u / eps sets the viscosity (ie = 1: plain fluid).
     if constexpr (Relaxation::shearDependent) P = shearMeasure(Pi, rho) * ie;
-    const Relaxed r = relaxation.solve(P, guess);
+    const Relaxed r = relaxation.solve(P, guess, i);
     if constexpr (Relaxation::needsState) shearRate[i] = r.gammaDot;
+    if constexpr (Relaxation::TurbulenceModel::observesFlow) relaxation.turbulence.observe(i, u, ie, r.gammaDot, r.tau);
     collision.collide(f, feq, S, r.tau, Pi);
     if constexpr (Forcing::volumeAveraged) {
       const double m = forcing.massSource(i);

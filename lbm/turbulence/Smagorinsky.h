@@ -1,17 +1,27 @@
 #pragma once
 // Large-eddy closure. nu_t = (Cs Delta)^2 |S|, |S| = sqrt(2 S:S) (Smagorinsky 1963), Delta = dx = 1.
+//
+// Turbulence policies of LocalRelaxation (lbm/rheology/LocalRelaxation.h) share one shape:
+//   shearDependent   nu_t depends on the local shear rate (solved with it)
+//   observesFlow     the kernel hands it each cell's velocity and shear rate (observe(); RANS only)
+//   eddyViscosity(g, i), stressSlope(g, i) = d(g nu_t)/dg at shear rate g in cell i.
+#include <cstddef>
 
 namespace ballast::lbm {
 
 struct NoTurbulence {
-  static constexpr bool enabled = false;
-  double eddyViscosity(double /*gammaDot*/) const { return 0.0; }
+  static constexpr bool shearDependent = false;
+  static constexpr bool observesFlow = false;
+  double eddyViscosity(double /*g*/, std::size_t /*i*/) const { return 0.0; }
+  double stressSlope(double /*g*/, std::size_t /*i*/) const { return 0.0; }
 };
 
 struct Smagorinsky {
-  static constexpr bool enabled = true;
+  static constexpr bool shearDependent = true;
+  static constexpr bool observesFlow = false;
   double cs = 0.17;  // Smagorinsky constant
-  double eddyViscosity(double gammaDot) const { return cs * cs * gammaDot; }
+  double eddyViscosity(double g, std::size_t /*i*/) const { return cs * cs * g; }
+  double stressSlope(double g, std::size_t /*i*/) const { return 2.0 * cs * cs * g; }
   double c2() const { return cs * cs; }
 };
 

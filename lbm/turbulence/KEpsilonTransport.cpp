@@ -1,0 +1,261 @@
+#include "lbm/turbulence/KEpsilonTransport.h"
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+
+#include "lbm/boundary/Periodic.h"
+
+namespace ballast::lbm {
+
+namespace {
+constexpr double kFloor = 1e-14, epsFloor = 1e-20;
+constexpr int axisStep[6][3] = {{-1, 0, 0}, {1, 0, 0}, {0, -1, 0}, {0, 1, 0}, {0, 0, -1}, {0, 0, 1}};
+
+int axisSlot(const int c[3]) {
+  for (int s = 0; s < 6; ++s)
+    if (c[0] == axisStep[s][0] && c[1] == axisStep[s][1] && c[2] == axisStep[s][2]) return s;
+  return -1;
+}
+
+bool flowing(CellType t) { return t == CellType::Fluid || t == CellType::Ghost; }
+}  // namespace
+
+KEpsilonTransport::KEpsilonTransport(const Block& b, const BoundaryLinks& links, const int (*c)[3], const double* wq,
+                                     const Geometry& g, const RansSettings& s)
+    : block_(b), settings_(s) {
+  const std::size_t n = b.cellCount();
+  for (auto* f : {&k_, &eps_, &nuT_, &kNew_, &epsNew_, &g_, &nuMol_, &wallY_}) f->assign(n, 0.0);
+  for (auto& f : u_) f.assign(n, 0.0);
+  wallCellOf_.assign(n, -1);
+  auto centre = [&](std::size_t i) {
+    const auto x = b.coords(i);
+    return std::array<double, 3>{x[0] + b.origin[0] + 0.5, x[1] + b.origin[1] + 0.5, x[2] + b.origin[2] + 0.5};
+  };
+  for (std::size_t i = 0; i < n; ++i) wallY_[i] = g.wallDistance(centre(i));
+  // Wall cells: cells with a wall link along an axis (a wall face). A cell whose only wall links
+  // are diagonal touches the wall at an edge: it is transported as an interior cell, and its
+  // diagonal links keep no slip. Each wall cell: distance, normal (the distance's gradient), the
+  // axis links' wall deltas.
+  for (const WallLink& l : links.wall) {
+    const int slot = axisSlot(c[l.q]);
+    if (slot < 0) continue;
+    if (wallCellOf_[l.cell] < 0) {
+      const auto p = centre(l.cell);
+      const double y = std::max(wallY_[l.cell], 1e-3);
+      WallCell w{l.cell, y, std::max(y, minimumLawDistance), {0, 0, 0}, {0, 0, 0}, {0, 0, 0, 0, 0, 0}};
+      double norm = 0.0;
+      for (int a = 0; a < 3; ++a) {
+        auto lo = p, hi = p;
+        lo[a] -= 0.01, hi[a] += 0.01;
+        w.n[a] = (g.wallDistance(hi) - g.wallDistance(lo)) / 0.02;
+        norm += w.n[a] * w.n[a];
+      }
+      for (double& x : w.n) x = norm > 0 ? x / std::sqrt(norm) : 0.0;
+      wallCellOf_[l.cell] = std::int32_t(wallCells_.size());
+      wallCells_.push_back(w);
+    }
+    wallCells_[std::size_t(wallCellOf_[l.cell])].axisDelta[std::size_t(slot)] = l.delta;
+  }
+  linkCell_.reserve(links.wall.size());
+  for (const WallLink& l : links.wall) {
+    linkCell_.push_back(wallCellOf_[l.cell]);
+    if (wallCellOf_[l.cell] >= 0)
+      for (int a = 0; a < 3; ++a) wallCells_[std::size_t(wallCellOf_[l.cell])].m[a] += wq[l.q] * c[l.q][a];
+  }
+  for (WallCell& w : wallCells_) {
+    const double norm = std::sqrt(w.m[0] * w.m[0] + w.m[1] * w.m[1] + w.m[2] * w.m[2]);
+    for (double& x : w.m) x = norm > 0 ? x / norm : 0.0;
+  }
+  linkSlip_.assign(links.wall.size(), {0.0, 0.0, 0.0});
+}
+
+void KEpsilonTransport::setInletVelocity(double u) {
+  const KEpsilonConstants& c = settings_.c;
+  const double U = std::max(std::abs(u), 1e-6);
+  kIn_ = 1.5 * (settings_.inletIntensity * U) * (settings_.inletIntensity * U);
+  epsIn_ = std::pow(c.cMu, 0.75) * std::pow(kIn_, 1.5) / settings_.inletLengthScale;
+}
+
+void KEpsilonTransport::initialize(double u) {
+  setInletVelocity(u);
+  std::fill(k_.begin(), k_.end(), kIn_);
+  std::fill(eps_.begin(), eps_.end(), epsIn_);
+  std::fill(linkSlip_.begin(), linkSlip_.end(), std::array<double, 3>{0.0, 0.0, 0.0});
+  eddyViscosityFromKEpsilon();
+}
+
+void KEpsilonTransport::fillGhosts(std::array<bool, 3> periodic) {
+  for (int axis = 0; axis < 3; ++axis) {
+    if (!periodic[axis]) continue;
+    for (int side = 0; side < 2; ++side)
+      forEachPeriodicGhost(block_, axis, side, [&](std::size_t gi, std::size_t si) {
+        k_[gi] = k_[si], eps_[gi] = eps_[si], nuT_[gi] = nuT_[si], nuMol_[gi] = nuMol_[si];
+        for (auto& f : u_) f[gi] = f[si];
+      });
+  }
+}
+
+// Bound of the explicit coefficient sum of any cell: six faces of diffusion plus the outflow.
+double KEpsilonTransport::maxCoefficient(const CellFlags& flags) const {
+  const double sigma = std::min(settings_.c.sigmaK, settings_.c.sigmaEps);
+  double gamma = 0.0, flow = 0.0;
+  const long n = long(k_.size());
+#pragma omp parallel for reduction(max : gamma, flow) schedule(static)
+  for (long i = 0; i < n; ++i) {
+    if (flags[std::size_t(i)] != CellType::Fluid) continue;
+    gamma = std::max(gamma, nuMol_[i] + nuT_[i] / sigma);
+    flow = std::max(flow, std::abs(u_[0][i]) + std::abs(u_[1][i]) + std::abs(u_[2][i]));
+  }
+  return 6.0 * gamma + flow;
+}
+
+void KEpsilonTransport::update(const CellFlags& flags, std::array<bool, 3> periodic) {
+  fillGhosts(periodic);
+  const int n = std::max(1, int(std::ceil(maxCoefficient(flags) / 0.9)));
+  for (int s = 0; s < n; ++s) {
+    if (s > 0) fillGhosts(periodic);
+    subStep(flags, 1.0 / n);
+  }
+  stats_.subSteps = n;
+  eddyViscosityFromKEpsilon();
+  if (settings_.model == RansModel::KEpsilon) wallFunction();
+}
+
+void KEpsilonTransport::subStep(const CellFlags& flags, double dt) {
+  const KEpsilonConstants& c = settings_.c;
+  const bool lowRe = settings_.model == RansModel::LamBremhorst;
+  const Block& b = block_;
+  std::ptrdiff_t off[6];
+  for (int s = 0; s < 6; ++s) off[s] = b.offset(axisStep[s]);
+#pragma omp parallel for collapse(2) schedule(static)
+  for (int z = 0; z < b.size[2]; ++z)
+    for (int y = 0; y < b.size[1]; ++y)
+      for (int x = 0; x < b.size[0]; ++x) {
+        const std::size_t i = b.index(x, y, z);
+        kNew_[i] = k_[i], epsNew_[i] = eps_[i];
+        if (flags[i] != CellType::Fluid) continue;
+        const double kP = std::max(k_[i], kFloor), eP = std::max(eps_[i], epsFloor);
+        const double nuP = nuMol_[i], tP = nuT_[i];
+        const WallCell* wall = wallCellOf_[i] >= 0 ? &wallCells_[std::size_t(wallCellOf_[i])] : nullptr;
+        double dk = 0.0, de = 0.0, kWallSink = 0.0;
+        for (int s = 0; s < 6; ++s) {
+          const std::size_t j = std::size_t(std::ptrdiff_t(i) + off[s]);
+          const CellType t = flags[j];
+          const int a = s / 2;
+          const double sign = (s % 2) ? 1.0 : -1.0;
+          if (flowing(t)) {
+            const double F = 0.5 * (u_[a][i] + u_[a][j]) * sign;  // outward face velocity
+            const double nuF = 0.5 * (nuP + nuMol_[j]), tF = 0.5 * (tP + nuT_[j]);
+            dk += (nuF + tF / c.sigmaK) * (k_[j] - kP) - (F > 0 ? F * kP : F * k_[j]);
+            de += (nuF + tF / c.sigmaEps) * (eps_[j] - eP) - (F > 0 ? F * eP : F * eps_[j]);
+          } else if (t == CellType::Inlet || t == CellType::Outlet) {
+            const double F = u_[a][i] * sign;
+            const bool in = t == CellType::Inlet;
+            const double kN = in ? kIn_ : kP, eN = in ? epsIn_ : eP;  // outlet: zero gradient
+            dk += (nuP + tP / c.sigmaK) * (kN - kP) - (F > 0 ? F * kP : F * kN);
+            de += (nuP + tP / c.sigmaEps) * (eN - eP) - (F > 0 ? F * eP : F * eN);
+          } else if (lowRe) {
+            // k = 0 on the wall at the link's distance; implicit (no stability limit)
+            const double d = wall && wall->axisDelta[std::size_t(s)] > 0 ? wall->axisDelta[std::size_t(s)] : 0.5;
+            kWallSink += (nuP + tP / c.sigmaK) / d;
+          }
+        }
+        double Pk = tP * g_[i] * g_[i];
+        Damping d;
+        if (lowRe) d = lamBremhorst(kP, eP, wallY_[i], nuP);
+        const bool wallCell = wall && !lowRe;
+        if (wallCell) {
+          double un = 0.0, ut2 = 0.0;
+          for (int a = 0; a < 3; ++a) un += u_[a][i] * wall->m[a];
+          for (int a = 0; a < 3; ++a) ut2 += (u_[a][i] - un * wall->m[a]) * (u_[a][i] - un * wall->m[a]);
+          const double nuW = wall->nuWall > 0.0 ? wall->nuWall : nuP;
+          Pk = wallProduction(wallShear(std::sqrt(ut2), kP, wall->yLaw, nuW, c), wall->yLaw, c);
+        }
+        const double kN = (kP + dt * (dk + Pk)) / (1.0 + dt * (eP / kP + kWallSink));
+        kNew_[i] = std::max(kN, kFloor);
+        if (wallCell) {
+          epsNew_[i] = std::max(wallDissipation(kNew_[i], wall->yLaw, c), epsFloor);
+        } else {
+          const double eN = (eP + dt * (de + c.c1 * d.f1 * eP / kP * Pk)) / (1.0 + dt * c.c2 * d.f2 * eP / kP);
+          epsNew_[i] = std::max(eN, epsFloor);
+        }
+      }
+  std::swap(k_, kNew_);
+  std::swap(eps_, epsNew_);
+}
+
+void KEpsilonTransport::eddyViscosityFromKEpsilon() {
+  const KEpsilonConstants& c = settings_.c;
+  const bool lowRe = settings_.model == RansModel::LamBremhorst;
+  double maxNu = 0.0;
+  long capped = 0;
+  const long n = long(k_.size());
+#pragma omp parallel for reduction(max : maxNu) reduction(+ : capped) schedule(static)
+  for (long i = 0; i < n; ++i) {
+    const double k = std::max(k_[i], kFloor), e = std::max(eps_[i], epsFloor);
+    const double fMu = lowRe && nuMol_[i] > 0 ? lamBremhorst(k, e, wallY_[i], nuMol_[i]).fMu : 1.0;
+    double nu = c.cMu * fMu * k * k / e;
+    if (nu >= settings_.nuTMax) nu = settings_.nuTMax, ++capped;
+    nuT_[i] = nu;
+    maxNu = std::max(maxNu, nu);
+  }
+  stats_.nuTMax = maxNu;
+  stats_.cellsAtCap = capped;
+}
+
+// The wall's molecular viscosity: nu_w = nu(tau_w / nu_w) with tau_w from the wall law at nu_w, by
+// fixed-point iteration (three sweeps; each solves g nu(g) = tau_w for g by bisection in log g,
+// g nu(g) being increasing). Newtonian: nu itself.
+double KEpsilonTransport::wallViscosity(const WallCell& w, double uTangential) const {
+  const std::size_t i = w.cell;
+  double nu = std::max(nuMol_[i], 1e-12);
+  if (!nuAt_) return nu;
+  for (int it = 0; it < 3; ++it) {
+    const double tau = wallShear(uTangential, k_[i], w.yLaw, nu, settings_.c).tauOverRho;
+    if (!(tau > 0.0)) return nu;
+    double lo = std::log(1e-14), hi = std::log(10.0);
+    for (int b = 0; b < 60; ++b) {
+      const double mid = 0.5 * (lo + hi), g = std::exp(mid);
+      (g * nuAt_(g) < tau ? lo : hi) = mid;
+    }
+    nu = nuAt_(std::exp(0.5 * (lo + hi)));
+  }
+  return nu;
+}
+
+// Slip velocity of the standard model's wall links. They are halfway bounce-back links (the wall
+// function replaces the resolution of the wall layer; the curved wall enters through y and n):
+// the wall moves tangentially at u_s = u_t - tau_w (1/2) / ((nu + nu_t) |n|_1), so that the shear
+// (nu + nu_t)(u_t - u_s) / (1/2) each lattice face carries between the wall and the cell centre,
+// summed over the |n|_1 faces a staircase has per unit of true wall area, is the log-law wall
+// shear tau_w at yLaw (docs/turbulence.md). Checked: plane channel, pipe (tests/lbm/turbulence/).
+void KEpsilonTransport::wallFunction() {
+  const KEpsilonConstants& c = settings_.c;
+  std::vector<std::array<double, 3>> slip(wallCells_.size(), {0.0, 0.0, 0.0});
+  double yStarSum = 0.0;
+  for (std::size_t w = 0; w < wallCells_.size(); ++w) {
+    WallCell& wc = wallCells_[w];
+    const std::size_t i = wc.cell;
+    // Tangential to the lattice normal m: then sum_q w_q c_q . u_s = 0 over the cell's wall links,
+    // and the moving-wall term adds no mass (it would, with the geometric normal, on a staircase).
+    std::array<double, 3> ut{u_[0][i], u_[1][i], u_[2][i]};
+    double un = 0.0;
+    for (int a = 0; a < 3; ++a) un += ut[a] * wc.m[a];
+    double mag = 0.0;
+    for (int a = 0; a < 3; ++a) ut[a] -= un * wc.m[a], mag += ut[a] * ut[a];
+    mag = std::sqrt(mag);
+    const double nu = wc.nuWall = wallViscosity(wc, mag);
+    const WallShear ws = wallShear(mag, k_[i], wc.yLaw, nu, c);
+    yStarSum += ws.yStar;
+    if (mag <= 1e-14) continue;
+    const double manhattan = std::abs(wc.n[0]) + std::abs(wc.n[1]) + std::abs(wc.n[2]);
+    const double us = std::clamp(mag - ws.tauOverRho * halfLink / (manhattan * (nuMol_[i] + nuT_[i])), 0.0, mag);
+    for (int a = 0; a < 3; ++a) slip[w][a] = ut[a] * (us / mag);
+  }
+  for (std::size_t l = 0; l < linkCell_.size(); ++l)
+    linkSlip_[l] = linkCell_[l] >= 0 ? slip[std::size_t(linkCell_[l])] : std::array<double, 3>{0.0, 0.0, 0.0};
+  stats_.yPlusMean = wallCells_.empty() ? 0.0 : yStarSum / double(wallCells_.size());
+}
+
+}  // namespace ballast::lbm

@@ -1,0 +1,28 @@
+#pragma once
+// The k-epsilon eddy viscosity as a turbulence policy of LocalRelaxation: nu_t is a per-cell field
+// that the transport (lbm/turbulence/KEpsilonTransport.h) computed after the last step, added to
+// the (power-law) viscosity inside the same local relaxation. In return the kernel records each
+// cell's interstitial velocity, shear rate and molecular viscosity, which the transport reads.
+#include <cstddef>
+
+namespace ballast::lbm {
+
+struct RansEddyViscosity {
+  static constexpr bool shearDependent = false;
+  static constexpr bool observesFlow = true;
+  const double* nuT = nullptr;        // per cell, lattice units
+  double* velocity[3] = {nullptr, nullptr, nullptr};
+  double* shearRate = nullptr;        // sqrt(2 S:S)
+  double* nuMolecular = nullptr;      // apparent viscosity without nu_t
+
+  double eddyViscosity(double /*g*/, std::size_t i) const { return nuT[i]; }
+  double stressSlope(double /*g*/, std::size_t i) const { return nuT[i]; }
+  // u: the kernel's velocity, invEps: 1 / void fraction (interstitial = u invEps), tau: relaxation.
+  void observe(std::size_t i, const double* u, double invEps, double g, double tau) const {
+    for (int a = 0; a < 3; ++a) velocity[a][i] = u[a] * invEps;
+    shearRate[i] = g;
+    nuMolecular[i] = (tau - 0.5) / 3.0 - nuT[i];
+  }
+};
+
+}  // namespace ballast::lbm
