@@ -51,7 +51,7 @@ class FluidImpl final : public Fluid {
       t.shearRate = rans_->shearRate();
       t.nuMolecular = rans_->nuMolecular();
       if constexpr (Relaxation::needsState)
-        rans_->setViscosityLaw([v = kernel_.relaxation.viscosity](double g) { return v.nu(g); });
+        rans_->setViscosityLaw([v = kernel_.relaxation.viscosity](double sigma) { return v.nuAtStress(sigma); });
       rans_->initialize(0.0);
     }
   }

@@ -297,6 +297,13 @@ void Simulation::writeSummary(const RunResult& r) {
     if (coupling_) results["cells_at_void_fraction_minimum"] = coupling_->voidFraction().clampedCells();
     results["pickup"] = pickUpJson();
   }
+  if (const lbm::KEpsilonTransport* t = fluid_->rans()) {
+    const lbm::RansStatistics& st = t->statistics();
+    results["rans"] = {{"eddy_viscosity_max_m2_s", derived_.units.viscosityToSI(st.nuTMax)},
+                       {"cells_at_eddy_viscosity_cap", st.cellsAtCap},
+                       {"wall_y_star_mean", st.yPlusMean},
+                       {"transport_substeps", st.subSteps}};
+  }
   j["results"] = results;
   const double mlups = stepSeconds_ > 0 ? double(fluidCells_) * double(stepsThisRun_) / stepSeconds_ / 1e6 : 0.0;
   j["performance"] = {{"wall_time_s", std::chrono::duration<double>(Clock::now() - start_).count()},

@@ -82,6 +82,13 @@ Derived derive(const Scene& s) {
     m.nu = d.units.viscosity(s.fluid.viscosity_Pa_s / rho);
     d.tauNewtonian = d.tauMin = d.tauMax = lbm::UnitConverter::tau(m.nu);
   }
+  if (s.rans.model != lbm::RansModel::None) {
+    m.rans.model = s.rans.model;
+    m.rans.inletIntensity = s.rans.inletIntensity;
+    const double width = s.domain.pipe ? s.domain.diameter_m : std::min(s.domain.box_m[0], s.domain.box_m[1]);
+    m.rans.inletLengthScale = (s.rans.lengthScale_m > 0 ? s.rans.lengthScale_m : 0.07 * width) / dx;
+    m.rans.nuTMax = s.rans.eddyViscosityCap_m2_s > 0 ? d.units.viscosity(s.rans.eddyViscosityCap_m2_s) : 0.5;
+  }
   for (int a = 0; a < 3; ++a)
     m.bodyForce[a] = d.units.forceDensity(s.domain.bodyForce_N_m3[a] + rho * s.domain.gravity_m_s2[a]);
   m.rhoOutlet = 1.0 + 3.0 * s.outletPressure_Pa / (rho * std::pow(dx / dt, 2));
@@ -98,7 +105,8 @@ Derived derive(const Scene& s) {
   if (d.mach > 0.15) d.warnings.push_back("Mach " + fmt(d.mach, 3) + " > 0.15: compressibility error ~Ma^2 = " +
                                           fmt(d.mach * d.mach * 100, 2) + " %");
 
-  d.tauLimit = tauStabilityLimit(m.collision, m.les);
+  const bool eddyViscosity = m.les || m.rans.model != lbm::RansModel::None;
+  d.tauLimit = tauStabilityLimit(m.collision, eddyViscosity);
   if (d.tauMin < d.tauLimit) {
     // At fixed Mach (dt ~ dx) tau - 1/2 ~ 1/dx: the dx that reaches the limit.
     const double dxOk = dx * (d.tauMin - 0.5) / (d.tauLimit - 0.5);
@@ -106,14 +114,14 @@ Derived derive(const Scene& s) {
                     (s.fluid.powerLaw ? std::string("viscosity floor") : std::string("fluid viscosity")) +
                     ") is below " + fmt(d.tauLimit, 6) + ", the stability limit of lattice.collision = \"" +
                     (m.collision == lbm::CollisionKind::BGK ? "bgk" : m.collision == lbm::CollisionKind::TRT ? "trt" : "regularized") +
-                    "\"" + (m.les ? " with LES" : " without LES") +
+                    "\"" + (eddyViscosity ? " with an eddy viscosity" : " without LES") +
                     ": turn les.enabled = true, use lattice.collision = \"regularized\", or a finer lattice.dx_m <= " +
                     fmt(dxOk, 4) + " m at the same Mach number");
   }
   if (d.tauMin < 0.51)
     d.warnings.push_back("relaxation time down to " + fmt(d.tauMin, 6) +
                          " (< 0.51): under-resolved shear layers rely on the " +
-                         std::string(m.les ? "LES eddy viscosity" : "collision operator's robustness"));
+                         std::string(eddyViscosity ? "eddy viscosity" : "collision operator's robustness"));
   if (d.tauMax > 3.0)
     d.warnings.push_back("relaxation time up to " + fmt(d.tauMax, 4) +
                          " (> 3): bounce-back wall location and low-shear accuracy degrade; lower "
@@ -121,7 +129,8 @@ Derived derive(const Scene& s) {
 
   const double q = m.lattice == lbm::LatticeKind::D3Q19 ? 19 : 27;
   const double bytesPdf = m.precision == lbm::Precision::Double ? 8 : 4;
-  d.bytesPerCell = 2 * q * bytesPdf + 1 + (m.powerLaw ? 8 : 0) + (m.volumeAveraged ? 72 : 0);
+  d.bytesPerCell = 2 * q * bytesPdf + 1 + (m.powerLaw ? 8 : 0) + (m.volumeAveraged ? 72 : 0) +
+                   (m.rans.model != lbm::RansModel::None ? 104 : 0);  // k, eps, nu_t, 2 buffers, u, g, nu, y
   d.memoryBytes = d.bytesPerCell * double(d.cells[0] + 2) * (d.cells[1] + 2) * (d.cells[2] + 2);
   if (s.stones.enabled) {
     const double dStone = s.stones.diameter_m;

@@ -27,6 +27,18 @@ lbm::FluidModel readLattice(CaseReader& r, Scene& s) {
   s.maxMach = r.number("lattice.max_mach", closed(0.01, 0.6), 0.3);
   m.les = r.boolean("les.enabled", false);
   m.smagorinsky = r.number("les.smagorinsky_constant", closed(0.0, 0.5), 0.17);
+  const std::string rans = r.choice("rans.model", {"none", "k_epsilon", "lam_bremhorst"}, "none");
+  s.rans.model = rans == "k_epsilon" ? lbm::RansModel::KEpsilon
+                 : rans == "lam_bremhorst" ? lbm::RansModel::LamBremhorst : lbm::RansModel::None;
+  if (s.rans.model != lbm::RansModel::None) {
+    if (m.les)
+      throw CaseError(r.source() + ": rans.model = \"" + rans +
+                      "\" with les.enabled = true: choose one turbulence closure (allowed: les.enabled = false, or "
+                      "rans.model = \"none\")");
+    s.rans.inletIntensity = r.number("rans.inlet_intensity", closed(1e-4, 0.5), 0.05);
+    s.rans.lengthScale_m = r.number("rans.inlet_length_scale_m", nonNegative(100.0), 0.0);
+    s.rans.eddyViscosityCap_m2_s = r.number("rans.eddy_viscosity_cap_m2_s", nonNegative(1e3), 0.0);
+  }
   return m;
 }
 

@@ -67,6 +67,14 @@ struct CouplingSettings {
   int demSubsteps = 0;                    // coupling.dem_substeps (0: as few as the DEM allows)
 };
 
+// [rans]: Reynolds-averaged turbulence (k-epsilon); exclusive with les.enabled.
+struct RansInput {
+  lbm::RansModel model = lbm::RansModel::None;  // rans.model = "none" | "k_epsilon" | "lam_bremhorst"
+  double inletIntensity = 0.05;                 // rans.inlet_intensity: k_in = 3/2 (I U)^2
+  double lengthScale_m = 0.0;                   // rans.inlet_length_scale_m (0: 0.07 x pipe diameter / box width)
+  double eddyViscosityCap_m2_s = 0.0;           // rans.eddy_viscosity_cap_m2_s (0: tau <= 2, nu_t = 1/2 lattice)
+};
+
 struct OutputSettings {
   double vtkEvery_s = 0.0;                // output.vtk_every_s (0: none)
   double seriesEvery_s = 0.0;             // output.series_every_s (0: every step's multiple below)
@@ -83,6 +91,7 @@ struct Scene {
   double dt_s = 0.0;                      // lattice.dt_s (or derived from lattice.target_mach)
   double targetMach = 0.0;                // lattice.target_mach (used when dt_s is absent)
   double maxMach = 0.3;                   // lattice.max_mach: refuse scenes above
+  RansInput rans;                         // [rans]
   FluidProperties fluid;
   Domain domain;
   lbm::InletLaw inlet;                    // inlet.law, ...

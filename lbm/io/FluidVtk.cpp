@@ -32,6 +32,12 @@ vtkSmartPointer<vtkImageData> fluidToVtk(const Fluid& fluid, const UnitConverter
   auto shear = makeArray("shear_rate", 1, n);
   const double* eps = fluid.volumeFraction();  // volume-averaged fluid only
   auto voidFraction = makeArray("void_fraction", 1, eps ? n : 0);
+  const KEpsilonTransport* rans = fluid.rans();  // k-epsilon fields, SI: k m^2/s^2, eps m^2/s^3, nu_t m^2/s
+  const vtkIdType nr = rans ? n : 0;
+  auto tke = makeArray("turbulent_kinetic_energy", 1, nr);
+  auto dissipation = makeArray("dissipation_rate", 1, nr);
+  auto eddy = makeArray("eddy_viscosity", 1, nr);
+  const double c = units.dx / units.dt;
   auto type = vtkSmartPointer<vtkUnsignedCharArray>::New();
   type->SetName("cell_type");
   type->SetNumberOfTuples(n);
@@ -43,6 +49,11 @@ vtkSmartPointer<vtkImageData> fluidToVtk(const Fluid& fluid, const UnitConverter
         const CellType t = fluid.flags()[i];
         type->SetValue(k, static_cast<unsigned char>(t));
         if (eps) voidFraction->SetValue(k, eps[i]);
+        if (rans) {
+          tke->SetValue(k, rans->k()[i] * c * c);
+          dissipation->SetValue(k, rans->epsilon()[i] * c * c / units.dt);
+          eddy->SetValue(k, units.viscosityToSI(rans->nuT()[i]));
+        }
         if (t != CellType::Fluid) {
           velocity->SetTuple3(k, 0.0, 0.0, 0.0);
           pressure->SetValue(k, 0.0);
@@ -62,6 +73,7 @@ vtkSmartPointer<vtkImageData> fluidToVtk(const Fluid& fluid, const UnitConverter
   pd->AddArray(viscosity);
   pd->AddArray(shear);
   if (eps) pd->AddArray(voidFraction);
+  if (rans) pd->AddArray(tke), pd->AddArray(dissipation), pd->AddArray(eddy);
   pd->AddArray(type);
   pd->SetActiveVectors("velocity");
   return image;

@@ -24,6 +24,13 @@ struct PowerLawViscosity {
     if (g <= 0.0) return n < 1.0 ? nuMax : nuMin;
     return std::clamp(k * std::pow(g, n - 1.0), nuMin, nuMax);
   }
+  // The viscosity at which the stress g nu(g) equals sigma (stress / density, lattice units):
+  // the inverse of the increasing stress law, piecewise closed form (cap, power law, floor).
+  double nuAtStress(double sigma) const {
+    if (!(sigma > 0.0)) return nu(0.0);
+    const double gp = std::pow(sigma / k, 1.0 / n);  // the power-law branch's shear rate
+    return std::clamp(k * std::pow(gp, n - 1.0), nuMin, nuMax);
+  }
   // nu(g) and d(g * nu(g))/dg (nu in the clamped ranges, n k g^(n-1) in between), one pow.
   struct WithSlope {
     double nu, slope;

@@ -67,7 +67,8 @@ KEpsilonTransport::KEpsilonTransport(const Block& b, const BoundaryLinks& links,
     const double norm = std::sqrt(w.m[0] * w.m[0] + w.m[1] * w.m[1] + w.m[2] * w.m[2]);
     for (double& x : w.m) x = norm > 0 ? x / norm : 0.0;
   }
-  linkSlip_.assign(links.wall.size(), {0.0, 0.0, 0.0});
+  linkSlip_.assign(3 * links.wall.size(), 0.0);
+  nuWall_.assign(wallCells_.size(), 0.0);
 }
 
 void KEpsilonTransport::setInletVelocity(double u) {
@@ -81,7 +82,8 @@ void KEpsilonTransport::initialize(double u) {
   setInletVelocity(u);
   std::fill(k_.begin(), k_.end(), kIn_);
   std::fill(eps_.begin(), eps_.end(), epsIn_);
-  std::fill(linkSlip_.begin(), linkSlip_.end(), std::array<double, 3>{0.0, 0.0, 0.0});
+  std::fill(linkSlip_.begin(), linkSlip_.end(), 0.0);
+  std::fill(nuWall_.begin(), nuWall_.end(), 0.0);
   eddyViscosityFromKEpsilon();
 }
 
@@ -169,7 +171,8 @@ void KEpsilonTransport::subStep(const CellFlags& flags, double dt) {
           double un = 0.0, ut2 = 0.0;
           for (int a = 0; a < 3; ++a) un += u_[a][i] * wall->m[a];
           for (int a = 0; a < 3; ++a) ut2 += (u_[a][i] - un * wall->m[a]) * (u_[a][i] - un * wall->m[a]);
-          const double nuW = wall->nuWall > 0.0 ? wall->nuWall : nuP;
+          const double nuWall = nuWall_[std::size_t(wallCellOf_[i])];
+          const double nuW = nuWall > 0.0 ? nuWall : nuP;
           Pk = wallProduction(wallShear(std::sqrt(ut2), kP, wall->yLaw, nuW, c), wall->yLaw, c);
         }
         const double kN = (kP + dt * (dk + Pk)) / (1.0 + dt * (eP / kP + kWallSink));
@@ -204,23 +207,12 @@ void KEpsilonTransport::eddyViscosityFromKEpsilon() {
   stats_.cellsAtCap = capped;
 }
 
-// The wall's molecular viscosity: nu_w = nu(tau_w / nu_w) with tau_w from the wall law at nu_w, by
-// fixed-point iteration (three sweeps; each solves g nu(g) = tau_w for g by bisection in log g,
-// g nu(g) being increasing). Newtonian: nu itself.
+// The wall's molecular viscosity: nu_w = nu(at the stress tau_w(nu_w)), by fixed-point iteration
+// from the cell's viscosity (three sweeps; tau_w depends on nu_w only through ln(E y*)).
 double KEpsilonTransport::wallViscosity(const WallCell& w, double uTangential) const {
-  const std::size_t i = w.cell;
-  double nu = std::max(nuMol_[i], 1e-12);
-  if (!nuAt_) return nu;
-  for (int it = 0; it < 3; ++it) {
-    const double tau = wallShear(uTangential, k_[i], w.yLaw, nu, settings_.c).tauOverRho;
-    if (!(tau > 0.0)) return nu;
-    double lo = std::log(1e-14), hi = std::log(10.0);
-    for (int b = 0; b < 60; ++b) {
-      const double mid = 0.5 * (lo + hi), g = std::exp(mid);
-      (g * nuAt_(g) < tau ? lo : hi) = mid;
-    }
-    nu = nuAt_(std::exp(0.5 * (lo + hi)));
-  }
+  double nu = std::max(nuMol_[w.cell], 1e-12);
+  if (!nuAtStress_) return nu;
+  for (int it = 0; it < 3; ++it) nu = nuAtStress_(wallShear(uTangential, k_[w.cell], w.yLaw, nu, settings_.c).tauOverRho);
   return nu;
 }
 
@@ -235,7 +227,7 @@ void KEpsilonTransport::wallFunction() {
   std::vector<std::array<double, 3>> slip(wallCells_.size(), {0.0, 0.0, 0.0});
   double yStarSum = 0.0;
   for (std::size_t w = 0; w < wallCells_.size(); ++w) {
-    WallCell& wc = wallCells_[w];
+    const WallCell& wc = wallCells_[w];
     const std::size_t i = wc.cell;
     // Tangential to the lattice normal m: then sum_q w_q c_q . u_s = 0 over the cell's wall links,
     // and the moving-wall term adds no mass (it would, with the geometric normal, on a staircase).
@@ -245,7 +237,7 @@ void KEpsilonTransport::wallFunction() {
     double mag = 0.0;
     for (int a = 0; a < 3; ++a) ut[a] -= un * wc.m[a], mag += ut[a] * ut[a];
     mag = std::sqrt(mag);
-    const double nu = wc.nuWall = wallViscosity(wc, mag);
+    const double nu = nuWall_[w] = wallViscosity(wc, mag);
     const WallShear ws = wallShear(mag, k_[i], wc.yLaw, nu, c);
     yStarSum += ws.yStar;
     if (mag <= 1e-14) continue;
@@ -254,7 +246,7 @@ void KEpsilonTransport::wallFunction() {
     for (int a = 0; a < 3; ++a) slip[w][a] = ut[a] * (us / mag);
   }
   for (std::size_t l = 0; l < linkCell_.size(); ++l)
-    linkSlip_[l] = linkCell_[l] >= 0 ? slip[std::size_t(linkCell_[l])] : std::array<double, 3>{0.0, 0.0, 0.0};
+    for (int a = 0; a < 3; ++a) linkSlip_[3 * l + std::size_t(a)] = linkCell_[l] >= 0 ? slip[std::size_t(linkCell_[l])][a] : 0.0;
   stats_.yPlusMean = wallCells_.empty() ? 0.0 : yStarSum / double(wallCells_.size());
 }
 

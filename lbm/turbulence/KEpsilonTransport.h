@@ -50,10 +50,11 @@ class KEpsilonTransport {
   KEpsilonTransport(const Block& b, const BoundaryLinks& links, const int (*c)[3], const double* w, const Geometry& g,
                     const RansSettings& s);
 
-  // The molecular viscosity at a shear rate (the fluid's rheology, with its floor and cap). The
-  // wall function evaluates it at the wall shear rate tau_w / nu_w, not at the cell's resolved
-  // shear rate, which a coarse cell underestimates (a shear-thinning wall layer would look laminar).
-  void setViscosityLaw(std::function<double(double)> nuAtShearRate) { nuAt_ = std::move(nuAtShearRate); }
+  // The molecular viscosity at a given stress / density (the fluid's rheology with its floor and
+  // cap, e.g. PowerLawViscosity::nuAtStress). The wall function evaluates the viscosity at the
+  // wall shear stress, not at the cell's resolved shear rate, which a coarse cell underestimates
+  // (a shear-thinning wall layer would look laminar). Unset: the cell's viscosity (Newtonian).
+  void setViscosityLaw(std::function<double(double)> nuAtStress) { nuAtStress_ = std::move(nuAtStress); }
 
   // Uniform k, eps from the inlet intensity and length scale at the velocity u (lattice units).
   void initialize(double u);
@@ -76,7 +77,9 @@ class KEpsilonTransport {
   // unless the standard model's wall function is on: its links are then halfway bounce-back
   // (WallScheme::Staircase) whatever the scene's wall scheme (wallScheme()).
   const std::array<double, 3>* linkWallVelocity() const {
-    return settings_.model == RansModel::KEpsilon ? linkSlip_.data() : nullptr;
+    static_assert(sizeof(std::array<double, 3>) == 3 * sizeof(double));
+    return settings_.model == RansModel::KEpsilon ? reinterpret_cast<const std::array<double, 3>*>(linkSlip_.data())
+                                                  : nullptr;
   }
   WallScheme wallScheme(WallScheme requested) const {
     return settings_.model == RansModel::KEpsilon ? WallScheme::Staircase : requested;
@@ -84,8 +87,9 @@ class KEpsilonTransport {
   const RansStatistics& statistics() const { return stats_; }
   const RansSettings& settings() const { return settings_; }
 
-  // Checkpoint state: k, eps, nu_t (the recorded flow is rewritten by the next collision).
-  std::vector<std::vector<double>*> state() { return {&k_, &eps_, &nuT_}; }
+  // Checkpoint state: k, eps, nu_t, the wall slip and wall viscosity the next step uses (the
+  // recorded flow is rewritten by the next collision before it is read).
+  std::vector<std::vector<double>*> state() { return {&k_, &eps_, &nuT_, &linkSlip_, &nuWall_}; }
 
  private:
   struct WallCell {
@@ -95,7 +99,6 @@ class KEpsilonTransport {
     std::array<double, 3> n;    // unit normal into the fluid (geometry)
     std::array<double, 3> m;    // unit sum of w_q c_q over the cell's wall links (lattice normal, into the wall)
     std::array<double, 6> axisDelta;  // wall distance along -x, +x, -y, +y, -z, +z (0: no wall there)
-    double nuWall = 0.0;        // molecular viscosity at the wall shear rate (last update; 0: none yet)
   };
   // A cell centre closer to the wall than this still carries the velocity of the first half cell
   // (the grid cannot resolve the layer in between): its log law is evaluated here instead.
@@ -114,9 +117,10 @@ class KEpsilonTransport {
   std::vector<WallCell> wallCells_;
   std::vector<std::int32_t> wallCellOf_;       // per cell: index into wallCells_, -1 if none
   std::vector<std::int32_t> linkCell_;         // per wall link: index into wallCells_, -1 if none
-  std::vector<std::array<double, 3>> linkSlip_;
+  std::vector<double> linkSlip_;               // per wall link, x y z
+  std::vector<double> nuWall_;                 // per wall cell: viscosity at the wall stress (last update; 0: none yet)
   double kIn_ = 0.0, epsIn_ = 0.0;
-  std::function<double(double)> nuAt_;
+  std::function<double(double)> nuAtStress_;
   RansStatistics stats_;
 };
 

@@ -27,3 +27,14 @@ TEST(LocalRelaxation, SmagorinskyClosedForm) {
   EXPECT_NEAR(s.tau, 0.5 + 3.0 * nu, 1e-14);
   EXPECT_NEAR(s.gammaDot * s.tau, P, 1e-14);
 }
+
+// nuAtStress inverts the stress law sigma(g) = g nu(g) of the clamped power law on all three
+// branches (cap, power law, floor): nu(g) at the g with g nu(g) = sigma, to round-off.
+TEST(PowerLawViscosity, ViscosityAtStressInvertsTheStressLaw) {
+  const PowerLawViscosity v{2e-3, 0.22, 1e-4, 0.3};
+  for (double g : {1e-9, 1e-6, 1e-3, 1e-1, 10.0, 1e3}) {
+    const double sigma = g * v.nu(g);
+    EXPECT_NEAR(v.nuAtStress(sigma), v.nu(g), 1e-12 * v.nu(g)) << "g = " << g;
+  }
+  EXPECT_EQ(v.nuAtStress(0.0), v.nuMax);
+}

@@ -27,18 +27,21 @@ std::string errorOf(const std::vector<std::string>& overrides) {
 }
 }  // namespace
 
-TEST(StoneScene, RestartContinuesBitForBit) {
-  const fs::path base = fs::path(::testing::TempDir()) / "stone_restart";
+namespace {
+void expectRestartBitForBit(const std::string& name, std::vector<std::string> overrides) {
+  const fs::path base = fs::path(::testing::TempDir()) / name;
   fs::remove_all(base);
   RunOptions whole{base / "whole", true, false};
-  Simulation uninterrupted(stonePipe({}), whole);
+  Simulation uninterrupted(stonePipe(overrides), whole);
   ASSERT_EQ(uninterrupted.run().exitCode, 0);
   ASSERT_NE(uninterrupted.stones(), nullptr);
   ASSERT_EQ(uninterrupted.stones()->world().particles().size(), 2u);
 
   RunOptions part{base / "part", true, false};
   {
-    Simulation first(stonePipe({"run.end_time_s=0.2"}), part);
+    auto firstPart = overrides;
+    firstPart.push_back("run.end_time_s=0.2");
+    Simulation first(stonePipe(firstPart), part);
     ASSERT_EQ(first.run().exitCode, 0);
   }
   part.restart = true;
@@ -60,6 +63,20 @@ TEST(StoneScene, RestartContinuesBitForBit) {
   EXPECT_EQ(slurp(whole.out / "series.csv"), slurp(part.out / "series.csv"));
   // The stones moved: the test is not about a bed at rest.
   EXPECT_GT(std::abs(P.velocity[0].z()) + std::abs(P.velocity[1].z()), 1e-3);
+}
+}  // namespace
+
+TEST(StoneScene, RestartContinuesBitForBit) { expectRestartBitForBit("stone_restart", {}); }
+
+// With k-epsilon the checkpoint carries k, eps and nu_t as well (the wall slip follows from them).
+TEST(StoneScene, RestartWithKEpsilonContinuesBitForBit) {
+  expectRestartBitForBit("stone_restart_rans", {"les.enabled=false", "rans.model=\"k_epsilon\""});
+}
+
+TEST(StoneScene, RefusesTwoTurbulenceClosures) {
+  const std::string e = errorOf({"les.enabled=true", "rans.model=\"k_epsilon\""});
+  EXPECT_NE(e.find("rans.model"), std::string::npos) << e;
+  EXPECT_NE(e.find("les.enabled"), std::string::npos) << e;
 }
 
 TEST(StoneScene, RefusesBadStoneInputNamingTheKey) {
