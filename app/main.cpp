@@ -1,8 +1,12 @@
 // ballast: command-line front end. `ballast run CASE.toml`, `ballast check CASE.toml`,
-// `ballast drag --re 1,10,100 --cells-per-diameter 8,16 --n 1,0.5 --out DIR` (resolved drag table).
+// `ballast drag --re 1,10,100 --cells-per-diameter 8,16 --n 1,0.5 --out DIR` (resolved drag table),
+// `ballast sweep CASE.toml --vary key=v1,v2 [--vary ...] --out DIR` (a family of scenes, resumable),
+// `ballast report DIR` (Markdown + PNG report of the runs under DIR, tools/report/report.py).
 #include <CLI/CLI.hpp>
 
 #include <chrono>
+#include <cstdlib>
+#include <sys/wait.h>
 #include <cstdio>
 #include <filesystem>
 #include <iostream>
@@ -10,6 +14,7 @@
 #include "coupling/output/AtomicFile.h"
 #include "coupling/resolved/drag/FixedSphereDrag.h"
 #include "coupling/run/Simulation.h"
+#include "coupling/run/Sweep.h"
 #include "coupling/scene/CaseReader.h"
 #include "coupling/scene/Derived.h"
 #include "coupling/scene/Scene.h"
@@ -114,8 +119,43 @@ int main(int argc, char** argv) {
   drag->add_flag("--simple", dragSimple, "simple bounce-back instead of Bouzidi");
   drag->add_option("--out", outDir, "output folder (default: out)");
 
+  std::vector<std::string> varyArgs;
+  auto* sweep = app.add_subcommand("sweep", "run a family of scenes -> OUT/runs/*, OUT/sweep.csv (resumes)");
+  sweep->add_option("case", casePath, "case file (TOML)")->required();
+  sweep->add_option("--vary", varyArgs, "section.key=v1,v2,... (repeatable: the cartesian product)")->required();
+  sweep->add_option("--set", overrides, "override a key in every run: section.key=value (repeatable)");
+  sweep->add_option("--out", outDir, "output folder (default: out)");
+  sweep->add_flag("-q,--quiet", quiet, "no per-run lines");
+
+  std::string reportDir, paperToml;
+  auto* report = app.add_subcommand("report", "Markdown report with plots of the runs under DIR (python3 + matplotlib)");
+  report->add_option("dir", reportDir, "a sweep folder or any folder of run folders")->required();
+  report->add_option("--paper", paperToml, "paper reference values (default: ../shared/reference/paper.toml)");
+
   CLI11_PARSE(app, argc, argv);
   try {
+    if (sweep->parsed()) {
+      coupling::SweepOptions o;
+      o.casePath = casePath;
+      o.overrides = overrides;
+      for (const auto& a : varyArgs) o.vary.push_back(coupling::parseSweepAxis(a));
+      o.out = outDir;
+      o.quiet = quiet;
+      return coupling::runSweep(o);
+    }
+    if (report->parsed()) {
+      // The report is a Python script (matplotlib); Debian's /usr/bin/python3 has it.
+      const std::string python = fs::exists("/usr/bin/python3") ? "/usr/bin/python3" : "python3";
+      auto quote = [](const std::string& x) {
+        std::string q = "'";
+        for (char c : x) q += c == '\'' ? std::string("'\\''") : std::string(1, c);
+        return q + "'";
+      };
+      std::string cmd = python + " " + quote(std::string(BALLAST_SOURCE_DIR) + "/tools/report/report.py") + " " + quote(reportDir);
+      if (!paperToml.empty()) cmd += " --paper " + quote(paperToml);
+      const int rc = std::system(cmd.c_str());
+      return rc == 0 ? 0 : (WIFEXITED(rc) ? WEXITSTATUS(rc) : 1);
+    }
     if (drag->parsed()) {
       coupling::prepareOutputDirectory(outDir);
       if (dragSimple) dragBase.boundary = coupling::SphereBoundary::Simple;

@@ -13,6 +13,7 @@ add_library(ballast_coupling STATIC
   output/Checkpoint.cpp
   run/Simulation.cpp
   run/StoneGroup.cpp
+  run/Sweep.cpp
   analysis/PickUp.cpp
   analysis/Stages.cpp
   resolved/mapping/SphereMapping.cpp

@@ -7,6 +7,7 @@ ballast_test(coupling_tests LABEL unit LIBS ballast_coupling SOURCES
   run/test_instability.cpp
   run/test_hydrostatic.cpp
   run/test_stone_scene.cpp
+  run/test_sweep.cpp
   analysis/test_pickup.cpp
   analysis/test_stages.cpp
   analysis/test_pump_sizing.cpp
@@ -47,6 +48,17 @@ add_test(NAME run_disk_full
     bash ${CMAKE_CURRENT_SOURCE_DIR}/run/disk_full.sh $<TARGET_FILE:ballast>
        ${CMAKE_CURRENT_SOURCE_DIR}/run/tiny_stone_pipe.toml ${CMAKE_CURRENT_BINARY_DIR}/disk_full)
 set_tests_properties(run_disk_full PROPERTIES LABELS validation TIMEOUT 300)
+
+# ballast report (tools/report/report.py) on a synthetic tree of runs: the pairing row with the
+# difference the fixture gives, the figures, exit 2 without runs; `ballast report` passes it on.
+add_test(NAME report_on_fixture
+  COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/analysis/check_report.sh ${CMAKE_CURRENT_SOURCE_DIR}/analysis/report_fixture.py
+    ${PROJECT_SOURCE_DIR}/tools/report/report.py ${CMAKE_CURRENT_BINARY_DIR}/report_fixture)
+set_tests_properties(report_on_fixture PROPERTIES LABELS unit TIMEOUT 300)
+add_test(NAME ballast_report_exit_code
+  COMMAND sh -c "mkdir -p report_empty && $<TARGET_FILE:ballast> report report_empty; test $? -eq 2"
+  WORKING_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR})
+set_tests_properties(ballast_report_exit_code PROPERTIES LABELS unit TIMEOUT 60)
 
 # ParaView really opens what the code writes: pvpython reads the .pvd series of a short run.
 find_program(PVPYTHON pvpython)
