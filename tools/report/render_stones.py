@@ -29,6 +29,17 @@ import sys
 import xml.etree.ElementTree as ET
 
 
+
+def scalar_bar(ps, lut, view, title, position):
+    """A black-on-white colour legend of lut at position (view fractions), a third of the height."""
+    bar = ps.GetScalarBar(lut, view)
+    bar.Title = title
+    bar.ComponentTitle = ""
+    bar.WindowLocation = "Any Location"
+    bar.Position = position
+    bar.ScalarBarLength = 0.3
+    bar.TitleColor = bar.LabelColor = [0.0, 0.0, 0.0]
+
 def fail(msg):
     print(f"render_stones.py: {msg}", file=sys.stderr)
     sys.exit(2)
@@ -232,13 +243,7 @@ def render(a, picks, width, height, zrange):
             lut.AutomaticRescaleRangeMode = "Never"
             sd.Opacity = 0.55
             sd.SetScalarBarVisibility(view, True)
-            bar = ps.GetScalarBar(lut, view)
-            bar.Title = "fluid u_z [m/s]"
-            bar.ComponentTitle = ""
-            bar.WindowLocation = "Any Location"
-            bar.Position = [0.02, 0.05]
-            bar.ScalarBarLength = 0.3
-            bar.TitleColor = bar.LabelColor = [0.0, 0.0, 0.0]
+            scalar_bar(ps, lut, view, "fluid u_z [m/s]", [0.02, 0.05])
         # the stones: spheres of their diameter, coloured by their axial velocity
         if n_stones > 0:
             vz = ps.Calculator(Input=stones, ResultArrayName="stone_u_z", Function="velocity_Z")
@@ -258,13 +263,7 @@ def render(a, picks, width, height, zrange):
             slut.RescaleTransferFunction(-top, top)
             slut.AutomaticRescaleRangeMode = "Never"
             gd.SetScalarBarVisibility(view, True)
-            sbar = ps.GetScalarBar(slut, view)
-            sbar.Title = "stone u_z [m/s]"
-            sbar.ComponentTitle = ""
-            sbar.WindowLocation = "Any Location"
-            sbar.Position = [0.80, 0.05]
-            sbar.ScalarBarLength = 0.3
-            sbar.TitleColor = sbar.LabelColor = [0.0, 0.0, 0.0]
+            scalar_bar(ps, slut, view, "stone u_z [m/s]", [0.80, 0.05])
         u_in = inlet_at(a.run, t)
         label = f"t = {t:.3f} s" + (f"\ninlet {u_in:.3f} m/s" if u_in is not None else "") + f"\n{n_stones} stones"
         text = ps.Text(Text=label)
