@@ -59,6 +59,13 @@ int check(const coupling::Scene& s) {
     std::printf("tau              %.6f\n", d.tauNewtonian);
   }
   if (d.model.les) std::printf("LES              Smagorinsky Cs = %.3g (adds to tau where sheared)\n", d.model.smagorinsky);
+  if (d.model.rans.model != lbm::RansModel::None)
+    std::printf("RANS             %s: inlet intensity %.3g, length scale %.3g cells, nu_t <= %.3g (tau <= %.3f); "
+                "k, eps, nu_t per cell at run time (docs/turbulence.md)\n",
+                d.model.rans.model == lbm::RansModel::KEpsilon ? "k-epsilon with log-law wall functions"
+                                                              : "low-Re k-epsilon (Lam-Bremhorst)",
+                d.model.rans.inletIntensity, d.model.rans.inletLengthScale, d.model.rans.nuTMax,
+                0.5 + 3.0 * d.model.rans.nuTMax);
   std::printf("tau limit        %.6f for this operator\n", d.tauLimit);
   std::printf("memory           %.1f MiB (%.0f B per cell)\n", d.memoryBytes / 1048576.0, d.bytesPerCell);
   const double mlups = probeMlups(d.model);
@@ -196,7 +203,8 @@ int main(int argc, char** argv) {
     const auto r = sim.run();
     if (r.exitCode != 0) std::fprintf(stderr, "ballast: %s\n", r.message.c_str());
     else if (!quiet) {
-      std::printf("done: %s/summary.json, VTK series %s/series.pvd\n", opt.out.string().c_str(), opt.out.string().c_str());
+      std::printf("done: %s/summary.json, VTK series %s/series.pvd (report: ballast report %s)\n", opt.out.string().c_str(),
+                  opt.out.string().c_str(), opt.out.string().c_str());
       if (sim.stones()) std::printf("%s", sim.pickUpReport().c_str());
     }
     return r.exitCode;

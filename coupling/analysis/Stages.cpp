@@ -20,7 +20,7 @@ std::string stageOf(const StoneSeries& s, const std::vector<double>& inPipe, con
   const double n = double(l.last - from + 1);
   vz /= n, lifted /= n;
   const double delivered = s.residualMassFraction[l.first] - s.residualMassFraction[l.last];
-  if (delivered > r.deliveredFraction || vz > r.v0_m_s) return "delivery";
+  if (delivered > r.deliveredFraction || vz > r.v0_m_s || inPipe[l.last] <= 0.0) return "delivery";
   if (lifted < r.liftedFraction) return "jumping";
   return vz < -r.v0_m_s ? "suspension" : "uniform";
 }

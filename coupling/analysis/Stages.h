@@ -3,7 +3,8 @@
 // delivery), classified per inlet-velocity level of a staircase run (Eq. 14) from the samples in
 // the second half of each level (the first half is the transient of the step):
 //   delivery    more than `deliveredFraction` of the inserted mass leaves during the level, or
-//               the mean axial stone velocity is above +v0 ("the upward motion is visible");
+//               the mean axial stone velocity is above +v0 ("the upward motion is visible"), or
+//               no stone is left in the pipe at the level's end (the group has been delivered);
 //   jumping     fewer than `liftedFraction` of the stones are lifted ("ascending and descending
 //               alternately, no visible movement trend");
 //   suspension  lifted, mean axial velocity below -v0 ("lifted, then an apparent downward

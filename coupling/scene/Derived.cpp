@@ -110,12 +110,15 @@ Derived derive(const Scene& s) {
   if (d.tauMin < d.tauLimit) {
     // At fixed Mach (dt ~ dx) tau - 1/2 ~ 1/dx: the dx that reaches the limit.
     const double dxOk = dx * (d.tauMin - 0.5) / (d.tauLimit - 0.5);
+    std::string remedies;  // only those this scene has not taken yet
+    if (!eddyViscosity) remedies += "turn les.enabled = true, ";
+    if (m.collision != lbm::CollisionKind::Regularized) remedies += "use lattice.collision = \"regularized\", ";
     throw CaseError("relaxation time " + fmt(d.tauMin, 6) + " (at the " +
                     (s.fluid.powerLaw ? std::string("viscosity floor") : std::string("fluid viscosity")) +
                     ") is below " + fmt(d.tauLimit, 6) + ", the stability limit of lattice.collision = \"" +
                     (m.collision == lbm::CollisionKind::BGK ? "bgk" : m.collision == lbm::CollisionKind::TRT ? "trt" : "regularized") +
-                    "\"" + (eddyViscosity ? " with an eddy viscosity" : " without LES") +
-                    ": turn les.enabled = true, use lattice.collision = \"regularized\", or a finer lattice.dx_m <= " +
+                    "\"" + (eddyViscosity ? " with an eddy viscosity" : " without an eddy viscosity") + ": " + remedies +
+                    (remedies.empty() ? "use" : "or") + " a finer lattice.dx_m <= " +
                     fmt(dxOk, 4) + " m at the same Mach number");
   }
   if (d.tauMin < 0.51)

@@ -73,6 +73,6 @@ TEST(Derived, MachAboveLimitIsRefusedWithASuggestion) {
 
 TEST(Derived, TauTooCloseToHalfIsRefusedForTheOperator) {
   const auto e = refusal(kPipe, {"lattice.collision=bgk", "les.enabled=false"});
-  EXPECT_NE(e.find("below 0.51, the stability limit of lattice.collision = \"bgk\" without LES"), std::string::npos) << e;
+  EXPECT_NE(e.find("below 0.51, the stability limit of lattice.collision = \"bgk\" without an eddy viscosity"), std::string::npos) << e;
   EXPECT_NE(e.find("turn les.enabled = true"), std::string::npos) << e;
 }
