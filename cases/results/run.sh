@@ -12,5 +12,21 @@ out=${1:-out/results}
 ./build/ballast report "$out"
 rm -rf docs/results && mkdir -p docs/results
 cp "$out"/report/*.png docs/results/
-sed -e 's|(report/|(results/|g' -e "s|\`$out\`|\`out/results\` (\`sh cases/results/run.sh\`)|" "$out/report.md" > docs/results.md
+{
+  echo "# Results: the paper's single-stone size family (reproduce: \`sh cases/results/run.sh\`)"
+  tail -n +2 "$out/report.md" | sed -e 's|(report/|(results/|g'
+  cat <<'NOTE'
+
+## What this report does not hold yet
+
+- Only the unresolved route's single-stone family (15, 30, 50, 75 mm; the default scene: slurry,
+  15 mm cells, a 0.6 m section, Eq. 13 ramp to 2 m/s at 10 s). The 30 kg group family, the
+  concentration family Cv 2.7-24 % for 30 mm and the water experiment 10-50 mm (Table 2) are
+  sweeps of the same command over `cases/unresolved/water_group_20mm.toml`-like scenes; one group
+  run takes ~15 min here (docs/unresolved.md), so they are not in this report yet. The resolved
+  route at 16+ cells per diameter costs hours per size on 2 cores (docs/crosscheck.md for one
+  20 mm pair at 8 cells per diameter).
+- "group" for a single stone is the time the stone left the 0.6 m section (80 % of the mass out).
+NOTE
+} > docs/results.md
 echo "docs/results.md and docs/results/*.png written"
