@@ -14,6 +14,7 @@ add_library(ballast_coupling STATIC
   run/Simulation.cpp
   run/StoneGroup.cpp
   run/Sweep.cpp
+  unresolved/forces/DragTable.cpp
   analysis/PickUp.cpp
   analysis/Stages.cpp
   resolved/mapping/SphereMapping.cpp

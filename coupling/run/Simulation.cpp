@@ -40,7 +40,11 @@ UnresolvedParams unresolvedParams(const Scene& s, const Derived& d) {
   p.fluidDensity_kg_m3 = s.fluid.density_kg_m3;
   p.gravity_m_s2 = Eigen::Vector3d(0.0, 0.0, -9.81);
   p.subcycles = s.coupling.demSubsteps;
-  p.forces.drag = s.coupling.drag == "gidaspow" ? DragLaw::Gidaspow : DragLaw::SchillerNaumann;
+  p.forces.drag = s.coupling.drag == "gidaspow" ? DragLaw::Gidaspow
+                  : s.coupling.drag == "table" ? DragLaw::Table : DragLaw::SchillerNaumann;
+  if (p.forces.drag == DragLaw::Table)
+    p.forces.table = std::make_shared<const DragTable>(
+        DragTable::load(s.coupling.dragTablePath, s.fluid.powerLaw ? s.fluid.n : 1.0));
   p.forces.selfInducedCorrection = s.coupling.selfInducedCorrection;
   p.forces.buoyancy = s.coupling.buoyancy;
   p.forces.convection = s.coupling.convection;

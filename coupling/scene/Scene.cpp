@@ -2,6 +2,8 @@
 
 #include <cmath>
 
+#include "coupling/unresolved/forces/DragTable.h"
+
 namespace ballast::coupling {
 
 namespace {
@@ -140,7 +142,8 @@ CouplingSettings readCoupling(CaseReader& r) {
     c.demSubsteps = int(r.integer("coupling.dem_substeps", 0, 100000, 0));
     return c;
   }
-  c.drag = r.choice("coupling.drag", {"schiller_naumann", "gidaspow"}, "schiller_naumann");
+  c.drag = r.choice("coupling.drag", {"schiller_naumann", "gidaspow", "table"}, "schiller_naumann");
+  if (c.drag == "table") c.dragTablePath = r.path("coupling.drag_table_csv");
   c.selfInducedCorrection = r.boolean("coupling.self_induced_correction", true);
   c.buoyancy = r.boolean("coupling.buoyancy", true);
   c.convection = r.boolean("coupling.pressure_gradient_convection", true);
@@ -174,6 +177,13 @@ Scene readScene(CaseReader& r) {
   s.stones = readStones(r, s.domain);
   if (s.stones.enabled) {
     s.coupling = readCoupling(r);
+    if (s.coupling.drag == "table") {  // readable, and holding rows for this fluid: checked now
+      try {
+        DragTable::load(s.coupling.dragTablePath, s.fluid.powerLaw ? s.fluid.n : 1.0);
+      } catch (const CaseError& e) {
+        throw CaseError(r.source() + ": coupling.drag_table_csv: " + e.what());
+      }
+    }
     s.pumpMargin = r.number("analysis.pump_margin", closed(0.0, 2.0), 0.2);
   }
   s.output.vtkEvery_s = r.number("output.vtk_every_s", nonNegative(1e6), 0.0);

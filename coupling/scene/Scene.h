@@ -55,7 +55,8 @@ struct CouplingSettings {
   bool lubrication = true;                // coupling.lubrication
   bool averageTwoSteps = false;           // coupling.average_two_steps
   // unresolved route (coupling/unresolved/):
-  std::string drag = "schiller_naumann";  // coupling.drag = "schiller_naumann" | "gidaspow"
+  std::string drag = "schiller_naumann";  // coupling.drag = "schiller_naumann" | "gidaspow" | "table"
+  std::string dragTablePath;              // coupling.drag_table_csv (ballast drag's drag.csv), with "table"
   bool selfInducedCorrection = true;      // coupling.self_induced_correction
   bool buoyancy = true;                   // coupling.buoyancy
   bool convection = true;                 // coupling.pressure_gradient_convection

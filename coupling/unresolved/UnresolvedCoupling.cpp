@@ -154,8 +154,13 @@ double UnresolvedCoupling::dragCoefficient(const LocalFluid& f, const StoneKinem
   Eigen::Vector3d sampled = f.velocity - s.velocity;
   if (!(sampled.norm() > 1e-12)) sampled = Eigen::Vector3d(0.0, 0.0, 1e-12);
   const DragLaw law = p_.forces.drag;
-  if (law != DragLaw::SchillerNaumann || !p_.forces.selfInducedCorrection) return dragBeta(law, atSlip(f, s, sampled), s);
-  auto beta = [&](const Eigen::Vector3d& r) { return schillerNaumannBeta(atSlip(f, s, r), s); };
+  if (law == DragLaw::Gidaspow) return gidaspowBeta(atSlip(f, s, sampled), s);
+  // A single-sphere law (Eq. 7 or the resolved table), with or without the self-induced correction.
+  auto single = [&](const LocalFluid& g) {
+    return law == DragLaw::Table ? p_.forces.table->beta(g, s) : schillerNaumannBeta(g, s);
+  };
+  if (!p_.forces.selfInducedCorrection) return single(atSlip(f, s, sampled));
+  auto beta = [&](const Eigen::Vector3d& r) { return single(atSlip(f, s, r)); };
   // The self-induced mobility sees the viscosity of the stone's surroundings at its shear rate.
   const Eigen::Vector3d r = undisturbedRelativeVelocity(sampled, atSlip(f, s, sampled), kernelRadius_m, beta);
   return beta(r) * r.norm() / sampled.norm();

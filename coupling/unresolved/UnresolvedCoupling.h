@@ -1,4 +1,5 @@
 #pragma once
+#include <memory>
 // The unresolved route's CFD-DEM loop (paper Sec. 2.3), one fluid step at a time:
 //   1. void fraction eps from the stones (mapping/VoidFraction.h) and the fluid they displaced
 //      since the last step, for the volume-averaged fluid (lbm VolumeAveragedForce, Eqs. 3-4);
@@ -28,6 +29,7 @@
 
 #include "coupling/resolved/mapping/LatticeSphere.h"
 #include "coupling/unresolved/forces/Drag.h"
+#include "coupling/unresolved/forces/DragTable.h"
 #include "coupling/unresolved/forces/LocalFluid.h"
 #include "coupling/unresolved/mapping/VoidFraction.h"
 #include "dem/World.h"
@@ -37,6 +39,7 @@ namespace ballast::coupling {
 
 struct UnresolvedForces {
   DragLaw drag = DragLaw::SchillerNaumann;
+  std::shared_ptr<const DragTable> table;  // DragLaw::Table
   // Schiller-Naumann with the undisturbed velocity (forces/SelfInducedVelocity.h); the dense-bed
   // law is written for the mean interstitial velocity, which is what the sampling gives.
   bool selfInducedCorrection = true;

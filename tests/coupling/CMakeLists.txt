@@ -78,7 +78,8 @@ endif()
 # The unresolved route (coupling/unresolved/): void fraction, force models, coupling loop.
 ballast_test(unresolved_tests LABEL unit LIBS ballast_coupling SOURCES
   unresolved/test_void_fraction.cpp
-  unresolved/test_forces.cpp)
+  unresolved/test_forces.cpp
+  unresolved/test_drag_table.cpp)
 ballast_test(unresolved_coupling_tests LABEL unit LIBS ballast_coupling SOURCES
   unresolved/test_unresolved_coupling.cpp)
 # Settling and packed bed: ~20 s in Release, label validation (the sanitizer pass skips them).

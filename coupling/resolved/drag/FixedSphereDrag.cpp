@@ -74,6 +74,7 @@ DragResult runFixedSphereDrag(const DragCase& c) {
 
 void writeDragTable(const std::string& path, const std::vector<DragCase>& cases, const std::vector<DragResult>& results) {
   std::ostringstream s;
+  s.precision(17);  // the unresolved route loads it as a drag law (DragTable): round-trip exact
   s << "Re,n,cells_per_diameter,Cd,reference_Cd,error,blockage,steps,converged,wall_s\n";
   for (std::size_t k = 0; k < cases.size() && k < results.size(); ++k) {
     const auto& c = cases[k];

@@ -13,6 +13,7 @@ namespace ballast::coupling {
 enum class DragLaw {
   SchillerNaumann,  // paper Eqs. 6-8: single sphere, Re_b with eps (the paper's choice)
   Gidaspow,         // dense beds: Ergun (eps <= 0.8) / Wen-Yu (eps > 0.8) (Gidaspow 1994, Ch. 5)
+  Table,            // the resolved route's calibration table (forces/DragTable.h), single sphere like Eq. 7
 };
 
 // Paper Eq. 7 (Schiller & Naumann 1933 with the Stokes and Newton limits).
@@ -59,8 +60,5 @@ inline double gidaspowBeta(const LocalFluid& f, const StoneKinematics& s) {
   return betaBed * Vb / (1.0 - e);
 }
 
-inline double dragBeta(DragLaw law, const LocalFluid& f, const StoneKinematics& s) {
-  return law == DragLaw::Gidaspow ? gidaspowBeta(f, s) : schillerNaumannBeta(f, s);
-}
 
 }  // namespace ballast::coupling
