@@ -138,6 +138,16 @@ Derived derive(const Scene& s) {
   if (s.stones.enabled) {
     const double dStone = s.stones.diameter_m;
     d.stoneDiameterCells = dStone / dx;
+    // The resolved route needs the stone on the lattice: below 6 cells per diameter the moving
+    // boundary has too few links to be stable or meaningful; 16-24 give ~5 % force error
+    // (docs/resolved.md: +7 % drag at 8 cells per diameter).
+    if (s.coupling.resolved && d.stoneDiameterCells < 6.0)
+      throw CaseError("coupling.route = \"resolved\" with stones.diameter_m = " + fmt(dStone) + " m on lattice.dx_m = " +
+                      fmt(dx) + " m: " + fmt(d.stoneDiameterCells, 3) + " cells per diameter (allowed: >= 6; 16-24 for ~5 % "
+                      "force error): use lattice.dx_m <= " + fmt(dStone / 8.0, 4) + " m, or coupling.route = \"unresolved\"");
+    if (s.coupling.resolved && d.stoneDiameterCells < 16.0)
+      d.warnings.push_back(fmt(d.stoneDiameterCells, 3) + " cells per stone diameter (< 16): resolved forces carry ~7 % "
+                           "error at 8 (docs/resolved.md)");
     d.kernelRadiusCells = s.coupling.resolved ? 0.0 : 0.5 * d.stoneDiameterCells * s.coupling.kernelRadiusFactor;
     d.kernelCells = 4.0 / 3.0 * M_PI * std::pow(d.kernelRadiusCells + 0.87, 3);  // cells a kernel touches
     d.stoneCount = s.stones.count > 0 ? double(s.stones.count)

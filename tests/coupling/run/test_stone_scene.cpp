@@ -8,6 +8,7 @@
 
 #include "RunFiles.h"
 #include "coupling/run/Simulation.h"
+#include "coupling/scene/Derived.h"
 
 using namespace ballast::coupling;
 using ballast::coupling::test::slurp;
@@ -87,6 +88,20 @@ TEST(StoneScene, RefusesBadStoneInputNamingTheKey) {
   EXPECT_NE(errorOf({"coupling.kernel_radius_factor=1.2"}).find("coupling.kernel_radius_factor"), std::string::npos);
   EXPECT_NE(errorOf({"coupling.drag=\"stokes\""}).find("coupling.drag"), std::string::npos);
   EXPECT_NE(errorOf({"domain.periodic_z=true"}).find("[stones] needs"), std::string::npos);
+}
+
+// The resolved route on 2 cells per stone diameter went unstable at its first steps: refused now,
+// naming the route, the diameter and dx, with the dx for 8 cells per diameter.
+TEST(StoneScene, ResolvedRouteRefusesTooFewCellsPerDiameter) {
+  try {
+    derive(stonePipe({"coupling.route=\"resolved\"", "checkpoint.every_s=0"}));
+    FAIL() << "accepted 2 cells per diameter";
+  } catch (const CaseError& e) {
+    const std::string m = e.what();
+    EXPECT_NE(m.find("coupling.route = \"resolved\""), std::string::npos) << m;
+    EXPECT_NE(m.find("2 cells per diameter"), std::string::npos) << m;
+    EXPECT_NE(m.find("lattice.dx_m <= 0.0025"), std::string::npos) << m;
+  }
 }
 
 // coupling.route = "resolved" through a scene: the stone is mapped onto the lattice, and the
