@@ -1,7 +1,8 @@
 #!/bin/sh
 # Reproduces docs/results.md: the paper's single-stone size family (15-75 mm, slurry, Eq. 13 ramp,
-# unresolved route on the default scene's 15 mm cells) as one sweep, then the report, copied into
-# docs/. About 5 minutes on 2 cores. The other families (30 kg groups, Cv 2.7-24 %, the water
+# unresolved route on the default scene's 15 mm cells) as one sweep, a 30 mm group (Cv 3.0 %) on a
+# 0.6 m section (cases/unresolved/slurry_group_30mm_section.toml, Eq. 14 staircase),
+# then the report, copied into docs/. About 20 minutes on 2 cores (4 for the sweep, ~15 for the group). The other families (30 kg groups, Cv 2.7-24 %, the water
 # experiment 10-50 mm) are sweeps of the same kind over cases/unresolved/*.toml and take hours.
 #   sh cases/results/run.sh [OUT]      (default OUT: out/results)
 set -eu
@@ -9,24 +10,35 @@ cd "$(dirname "$0")/../.."
 out=${1:-out/results}
 ./build/ballast sweep cases/default.toml --set run.end_time_s=10.0 --set output.vtk_every_s=0 \
   --vary stones.diameter_m=0.015,0.03,0.05,0.075 --out "$out"
+group="$out/runs/slurry_group_30mm"
+[ -f "$group/summary.json" ] || ./build/ballast run cases/unresolved/slurry_group_30mm_section.toml --out "$group" -q
 ./build/ballast report "$out"
 rm -rf docs/results && mkdir -p docs/results
 cp "$out"/report/*.png docs/results/
 {
-  echo "# Results: the paper's single-stone size family (reproduce: \`sh cases/results/run.sh\`)"
+  echo "# Results: single-stone size family and the 30 mm group (reproduce: \`sh cases/results/run.sh\`)"
   tail -n +2 "$out/report.md" | sed -e 's|(report/|(results/|g'
   cat <<'NOTE'
 
 ## What this report does not hold yet
 
-- Only the unresolved route's single-stone family (15, 30, 50, 75 mm; the default scene: slurry,
-  15 mm cells, a 0.6 m section, Eq. 13 ramp to 2 m/s at 10 s). The 30 kg group family, the
+- Only the unresolved route: the single-stone family (15, 30, 50, 75 mm; the default scene: slurry,
+  15 mm cells, a 0.6 m section, Eq. 13 ramp to 2 m/s at 10 s) and one 30 mm group of 3.4 kg (91
+  stones, Cv 3.0 % of a 0.6 m section; the paper's 8.1 % would be 9 kg here; a group leaves a
+  shorter section sooner, so its "80 % out" is not the paper's 2 m criterion). The other group sizes, the
   concentration family Cv 2.7-24 % for 30 mm and the water experiment 10-50 mm (Table 2) are
   sweeps of the same command over `cases/unresolved/water_group_20mm.toml`-like scenes; one group
   run takes ~15 min here (docs/unresolved.md), so they are not in this report yet. The resolved
   route at 16+ cells per diameter costs hours per size on 2 cores (docs/crosscheck.md for one
   20 mm pair at 8 cells per diameter).
 - "group" for a single stone is the time the stone left the 0.6 m section (80 % of the mass out).
+- The 30 mm group (measured 2026-12-16: 853 s wall): 80 % out at 0.70 m/s at Cv 3.0 %, where the
+  paper's Fig. 11 gives about 1.1 m/s (2.7 %; 0.70 m/s belongs to 8.1 %): lower than the paper, on a
+  shorter section (0.6 m against 2 m) that a lifted group leaves sooner; its stages by the rule of coupling/analysis/Stages.h are
+  jumping to 0.55, delivery 0.60-0.70, then the few stones left rock on the screen (jumping
+  0.75-0.80) until delivery from 0.85 m/s; the paper's suspension (0.4-0.75) and uniform
+  (0.75-0.95) stages do not appear: in a 0.6 m section a lifted stone leaves instead of hanging in
+  the pipe. 6792 collisions in total.
 NOTE
 } > docs/results.md
 echo "docs/results.md and docs/results/*.png written"
