@@ -12,6 +12,9 @@ out=${1:-out/results}
   --vary stones.diameter_m=0.015,0.03,0.05,0.075 --out "$out"
 group="$out/runs/slurry_group_30mm"
 [ -f "$group/summary.json" ] || ./build/ballast run cases/unresolved/slurry_group_30mm_section.toml --out "$group" -q
+group8="$out/runs/slurry_group_30mm_cv8"  # the paper's Cv 8.1 %: 9 kg in the 0.6 m section (~9 min)
+[ -f "$group8/summary.json" ] || ./build/ballast run cases/unresolved/slurry_group_30mm_section.toml \
+  --set stones.total_mass_kg=9.0 --set run.end_time_s=55 --set checkpoint.every_s=0 --out "$group8" -q
 ./build/ballast report "$out"
 rm -rf docs/results && mkdir -p docs/results
 cp "$out"/report/*.png docs/results/
@@ -39,6 +42,13 @@ cp "$out"/report/*.png docs/results/
   0.75-0.80) until delivery from 0.85 m/s; the paper's suspension (0.4-0.75) and uniform
   (0.75-0.95) stages do not appear: in a 0.6 m section a lifted stone leaves instead of hanging in
   the pipe. 6792 collisions in total.
+- At the paper's concentration (9 kg, 240 stones, Cv 8.0 % of the section, `slurry_group_30mm_cv8`,
+  546 s wall): onset 0.45 m/s, 80 % out at 0.75 m/s against the paper's 0.70 (Fig. 10, 30 kg in
+  2 m): +7 %. Stages: jumping to 0.45, uniform 0.50-0.60, delivery 0.65-0.75 (then the last stones
+  on the screen), against the paper's jumping 0.1-0.3, suspension 0.4-0.75, uniform 0.75-0.95.
+- Collisions (Fig. 11, right) are this code's count of contact starts over the whole run; the
+  paper's 20 / 523 / 615 are a "collision frequency" of unstated window and definition: the two
+  agree in growing with Cv, not in magnitude.
 NOTE
 } > docs/results.md
 echo "docs/results.md and docs/results/*.png written"
