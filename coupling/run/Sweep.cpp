@@ -86,13 +86,16 @@ std::vector<SweepRun> planSweep(const std::vector<SweepAxis>& vary) {
 int runSweep(const SweepOptions& o) {
   if (o.vary.empty()) throw CaseError("sweep needs at least one --vary key=v1,v2,...");
   const std::vector<SweepRun> runs = planSweep(o.vary);
-  // Every combination must be a valid scene before anything runs.
-  for (const SweepRun& r : runs) {
+  auto sceneOf = [&](const SweepRun& r) {  // the case with --set, then this combination
     std::vector<std::string> all = o.overrides;
     all.insert(all.end(), r.overrides.begin(), r.overrides.end());
+    auto reader = CaseReader::fromFile(o.casePath.string(), all);
+    return readScene(reader);
+  };
+  // Every combination must be a valid scene before anything runs.
+  for (const SweepRun& r : runs) {
     try {
-      auto reader = CaseReader::fromFile(o.casePath.string(), all);
-      readScene(reader);
+      sceneOf(r);
     } catch (const CaseError& e) {
       throw CaseError("sweep run " + r.name + ": " + e.what());
     }
@@ -133,10 +136,7 @@ int runSweep(const SweepOptions& o) {
       if (!o.quiet) std::printf("[%zu/%zu] %s: resuming from its checkpoint\n", k + 1, runs.size(), r.name.c_str());
     } else {
       fs::remove_all(dir);  // a partial run without a checkpoint starts again
-      std::vector<std::string> all = o.overrides;
-      all.insert(all.end(), r.overrides.begin(), r.overrides.end());
-      auto reader = CaseReader::fromFile(o.casePath.string(), all);
-      scene = readScene(reader);
+      scene = sceneOf(r);
       if (!o.quiet) std::printf("[%zu/%zu] %s: running\n", k + 1, runs.size(), r.name.c_str());
     }
     std::fflush(stdout);

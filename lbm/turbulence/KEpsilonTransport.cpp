@@ -168,12 +168,11 @@ void KEpsilonTransport::subStep(const CellFlags& flags, double dt) {
         if (lowRe) d = lamBremhorst(kP, eP, wallY_[i], nuP);
         const bool wallCell = wall && !lowRe;
         if (wallCell) {
-          double un = 0.0, ut2 = 0.0;
-          for (int a = 0; a < 3; ++a) un += u_[a][i] * wall->m[a];
-          for (int a = 0; a < 3; ++a) ut2 += (u_[a][i] - un * wall->m[a]) * (u_[a][i] - un * wall->m[a]);
+          double ut = 0.0;
+          tangentialVelocity(*wall, &ut);
           const double nuWall = nuWall_[std::size_t(wallCellOf_[i])];
           const double nuW = nuWall > 0.0 ? nuWall : nuP;
-          Pk = wallProduction(wallShear(std::sqrt(ut2), kP, wall->yLaw, nuW, c), wall->yLaw, c);
+          Pk = wallProduction(wallShear(ut, kP, wall->yLaw, nuW, c), wall->yLaw, c);
         }
         const double kN = (kP + dt * (dk + Pk)) / (1.0 + dt * (eP / kP + kWallSink));
         kNew_[i] = std::max(kN, kFloor);
@@ -216,6 +215,18 @@ double KEpsilonTransport::wallViscosity(const WallCell& w, double uTangential) c
   return nu;
 }
 
+// The wall cell's velocity tangential to its lattice normal m, and its magnitude. Tangential to m,
+// sum_q w_q c_q . u_s = 0 over the cell's wall links: the moving-wall term adds no mass (it would,
+// with the geometric normal, on a staircase).
+std::array<double, 3> KEpsilonTransport::tangentialVelocity(const WallCell& w, double* magnitude) const {
+  std::array<double, 3> ut{u_[0][w.cell], u_[1][w.cell], u_[2][w.cell]};
+  const double un = ut[0] * w.m[0] + ut[1] * w.m[1] + ut[2] * w.m[2];
+  double m2 = 0.0;
+  for (int a = 0; a < 3; ++a) ut[a] -= un * w.m[a], m2 += ut[a] * ut[a];
+  *magnitude = std::sqrt(m2);
+  return ut;
+}
+
 // Slip velocity of the standard model's wall links. They are halfway bounce-back links (the wall
 // function replaces the resolution of the wall layer; the curved wall enters through y and n):
 // the wall moves tangentially at u_s = u_t - tau_w (1/2) / ((nu + nu_t) |n|_1), so that the shear
@@ -229,14 +240,8 @@ void KEpsilonTransport::wallFunction() {
   for (std::size_t w = 0; w < wallCells_.size(); ++w) {
     const WallCell& wc = wallCells_[w];
     const std::size_t i = wc.cell;
-    // Tangential to the lattice normal m: then sum_q w_q c_q . u_s = 0 over the cell's wall links,
-    // and the moving-wall term adds no mass (it would, with the geometric normal, on a staircase).
-    std::array<double, 3> ut{u_[0][i], u_[1][i], u_[2][i]};
-    double un = 0.0;
-    for (int a = 0; a < 3; ++a) un += ut[a] * wc.m[a];
     double mag = 0.0;
-    for (int a = 0; a < 3; ++a) ut[a] -= un * wc.m[a], mag += ut[a] * ut[a];
-    mag = std::sqrt(mag);
+    const std::array<double, 3> ut = tangentialVelocity(wc, &mag);
     const double nu = nuWall_[w] = wallViscosity(wc, mag);
     const WallShear ws = wallShear(mag, k_[i], wc.yLaw, nu, c);
     yStarSum += ws.yStar;

@@ -110,6 +110,7 @@ class KEpsilonTransport {
   void fillGhosts(std::array<bool, 3> periodic);
   double maxCoefficient(const CellFlags& flags) const;
   double wallViscosity(const WallCell& w, double uTangential) const;
+  std::array<double, 3> tangentialVelocity(const WallCell& w, double* magnitude) const;
 
   Block block_;
   RansSettings settings_;

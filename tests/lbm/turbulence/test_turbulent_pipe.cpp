@@ -16,7 +16,6 @@
 
 #include <cmath>
 #include <cstdio>
-#include <cstdlib>
 
 #include "lbm/Fluid.h"
 #include "lbm/geometry/Box.h"
