@@ -113,13 +113,15 @@ Derived derive(const Scene& s) {
     std::string remedies;  // only those this scene has not taken yet
     if (!eddyViscosity) remedies += "turn les.enabled = true, ";
     if (m.collision != lbm::CollisionKind::Regularized) remedies += "use lattice.collision = \"regularized\", ";
-    throw CaseError("relaxation time " + fmt(d.tauMin, 6) + " (at the " +
+    const std::string why = "relaxation time " + fmt(d.tauMin, 6) + " (at the " +
                     (s.fluid.powerLaw ? std::string("viscosity floor") : std::string("fluid viscosity")) +
                     ") is below " + fmt(d.tauLimit, 6) + ", the stability limit of lattice.collision = \"" +
                     (m.collision == lbm::CollisionKind::BGK ? "bgk" : m.collision == lbm::CollisionKind::TRT ? "trt" : "regularized") +
                     "\"" + (eddyViscosity ? " with an eddy viscosity" : " without an eddy viscosity") + ": " + remedies +
                     (remedies.empty() ? "use" : "or") + " a finer lattice.dx_m <= " +
-                    fmt(dxOk, 4) + " m at the same Mach number");
+                    fmt(dxOk, 4) + " m at the same Mach number";
+    if (s.refuseBelowTauLimit) throw CaseError(why);
+    d.warnings.push_back(why + " (lattice.stability_limit = \"warn\": running anyway)");
   }
   if (d.tauMin < 0.51)
     d.warnings.push_back("relaxation time down to " + fmt(d.tauMin, 6) +

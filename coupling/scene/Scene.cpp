@@ -27,6 +27,7 @@ lbm::FluidModel readLattice(CaseReader& r, Scene& s) {
     s.targetMach = r.number("lattice.target_mach", closed(1e-3, 0.5), 0.1);
   }
   s.maxMach = r.number("lattice.max_mach", closed(0.01, 0.6), 0.3);
+  s.refuseBelowTauLimit = r.choice("lattice.stability_limit", {"refuse", "warn"}, "refuse") == "refuse";
   m.les = r.boolean("les.enabled", false);
   m.smagorinsky = r.number("les.smagorinsky_constant", closed(0.0, 0.5), 0.17);
   const std::string rans = r.choice("rans.model", {"none", "k_epsilon", "lam_bremhorst"}, "none");

@@ -92,6 +92,7 @@ struct Scene {
   double dt_s = 0.0;                      // lattice.dt_s (or derived from lattice.target_mach)
   double targetMach = 0.0;                // lattice.target_mach (used when dt_s is absent)
   double maxMach = 0.3;                   // lattice.max_mach: refuse scenes above
+  bool refuseBelowTauLimit = true;        // lattice.stability_limit = "refuse" | "warn" (stability maps)
   RansInput rans;                         // [rans]
   FluidProperties fluid;
   Domain domain;

@@ -34,6 +34,18 @@ target_compile_definitions(pickup_scene_tests PRIVATE BALLAST_SOURCE_DIR="${PROJ
 ballast_test(coupling_hard_case LABEL validation LIBS ballast_coupling SOURCES run/test_hard_case.cpp)
 target_compile_definitions(coupling_hard_case PRIVATE BALLAST_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 
+# Soak (issue 9): the default pick-up scene repeated in one process: every repetition's fluid-mass
+# series bit-identical to the first, no resident-memory growth. The short form here (3 repetitions
+# of 1.5 s); the hour-long form is in docs/stability.md.
+add_executable(soak_default_scene run/soak.cpp)
+target_link_libraries(soak_default_scene PRIVATE ballast_coupling CLI11::CLI11)
+target_compile_definitions(soak_default_scene PRIVATE BALLAST_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+add_test(NAME soak_default_scene_short
+  COMMAND ${CMAKE_COMMAND} -E env OMP_NUM_THREADS=2
+    $<TARGET_FILE:soak_default_scene> --repeat 3 --set run.end_time_s=1.5 --out soak_short
+  WORKING_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR})
+set_tests_properties(soak_default_scene_short PROPERTIES LABELS validation TIMEOUT 300)
+
 # SIGKILL in the middle of a run with stones: whole files, a restartable checkpoint, the same
 # series.csv byte for byte as an uninterrupted run.
 add_test(NAME run_killed_and_restarted

@@ -76,3 +76,14 @@ TEST(Derived, TauTooCloseToHalfIsRefusedForTheOperator) {
   EXPECT_NE(e.find("below 0.51, the stability limit of lattice.collision = \"bgk\" without an eddy viscosity"), std::string::npos) << e;
   EXPECT_NE(e.find("turn les.enabled = true"), std::string::npos) << e;
 }
+
+// lattice.stability_limit = "warn" (for stability maps, docs/stability.md): the same scene the
+// test above refuses is derived, and the refusal's text becomes a warning, so nothing is lost.
+TEST(Derived, StabilityLimitWarnRunsBelowTheLimitWithTheRefusalAsWarning) {
+  const Derived d = deriveFrom(kPipe, {"lattice.collision=bgk", "les.enabled=false", "lattice.stability_limit=warn"});
+  EXPECT_LT(d.tauMin, d.tauLimit);
+  bool found = false;
+  for (const auto& w : d.warnings) found |= w.find("below 0.51, the stability limit") != std::string::npos;
+  EXPECT_TRUE(found);
+  EXPECT_NE(refusal(kPipe, {"lattice.stability_limit=ignore"}).find("lattice.stability_limit"), std::string::npos);
+}

@@ -1,0 +1,260 @@
+#!/usr/bin/python3
+"""Stability map of the hard cases (issue 9): which scenes run 20 000 steps, and which blow up.
+
+    /usr/bin/python3 cases/stability/map.py fluid  [--work out/stability] [--jobs 2]
+    /usr/bin/python3 cases/stability/map.py stones [--work out/stability] [--jobs 2]
+    /usr/bin/python3 cases/stability/map.py report [--work out/stability]   # docs/stability/*
+
+fluid:  the paper's pipe with the slurry (pipe_slurry.toml) for each collision operator, with and
+        without LES, over inlet velocity u (1-14 m/s) and lattice Mach number Ma = sqrt(3) u dt/dx
+        (0.05-0.4). dx is the paper's 15 mm; dt follows from Ma, and with it the relaxation time at
+        the viscosity floor, tau_floor - 1/2 = 3 nu_floor dt / dx^2. The inlet ramps to u over the
+        first 2000 steps, then holds; a point is stable when it completes 20 000 steps (the run's
+        own health check stops it at NaN, density outside [0.5, 2] or |u| > 0.5 in lattice units).
+stones: dense beds (the 30 mm slurry group at Cv 8-24 % of the section) and moving stones at
+        density ratios 1.1-2.7 on both routes, each for 20 000 steps.
+report: collects every run's summary.json into docs/stability/map.csv, stones.csv, map.png and
+        the tables of docs/stability/tables.md.
+Runs are resumable: a point whose summary.json exists is not run again.
+"""
+import argparse
+import concurrent.futures as cf
+import csv
+import json
+import math
+import os
+import subprocess
+import sys
+from pathlib import Path
+
+HERE = Path(__file__).resolve().parent
+ROOT = HERE.parent.parent
+BALLAST = ROOT / "build" / "ballast"
+STEPS = 20000
+RAMP_STEPS = 2000
+DX = 0.015
+OPERATORS = ["bgk", "trt", "regularized"]
+VELOCITIES = [1.0, 2.0, 3.5, 7.0, 14.0]     # m/s; the paper's range is 0.3-3.5 (Sec. 2.4)
+MACHS = [0.05, 0.1, 0.2, 0.3, 0.4]
+
+
+def fluid_points():
+    for op in OPERATORS:
+        for les in (False, True):
+            for u in VELOCITIES:
+                for ma in MACHS:
+                    dt = ma * DX / (math.sqrt(3.0) * u)
+                    name = f"{op}_les{int(les)}_u{u:g}_ma{ma:g}"
+                    yield name, {"collision": op, "les": les, "u": u, "mach": ma}, [
+                        f"lattice.collision={op}", f"les.enabled={'true' if les else 'false'}",
+                        f"lattice.dt_s={dt!r}", f"run.end_time_s={STEPS * dt!r}"], (u, RAMP_STEPS * dt)
+
+
+def stone_points():
+    """Dense beds (unresolved 30 mm group, Eq. 14 staircase) and density ratios (both routes)."""
+    group = ROOT / "cases" / "unresolved" / "slurry_group_30mm_section.toml"
+    section_m3 = math.pi / 4 * 0.3 ** 2 * 0.6
+    for cv in (8.0, 16.0, 24.0):
+        mass = cv / 100 * section_m3 * 2650.0
+        for op in ("regularized", "trt"):
+            yield (f"bed_cv{cv:g}_{op}", {"kind": "dense bed", "route": "unresolved", "collision": op, "cv_percent": cv},
+                   group, [f"stones.total_mass_kg={mass:.4f}", f"lattice.collision={op}",
+                           "lattice.stability_limit=warn", "output.vtk_every_s=0", "checkpoint.every_s=0"], STEPS)
+    single = ROOT / "cases" / "default.toml"
+    resolved = ROOT / "cases" / "crosscheck" / "single_20mm_viscous_resolved.toml"
+    for ratio in (1.1, 1.5, 2.0, 2.7):
+        rho = ratio * 1100.0
+        yield (f"ratio{ratio:g}_unresolved", {"kind": "density ratio", "route": "unresolved", "collision": "regularized",
+                                               "density_ratio": ratio}, single,
+               [f"stones.density_kg_m3={rho:g}", "lattice.stability_limit=warn", "output.vtk_every_s=0",
+                "checkpoint.every_s=0"], STEPS)
+        yield (f"ratio{ratio:g}_resolved", {"kind": "density ratio", "route": "resolved", "collision": "trt",
+                                             "density_ratio": ratio}, resolved,
+               [f"stones.density_kg_m3={rho:g}", "output.vtk_every_s=0"], STEPS)
+
+
+def run(case, overrides, out, table=None):
+    if (out / "summary.json").exists():
+        return out
+    out.mkdir(parents=True, exist_ok=True)
+    if table:
+        u, ramp_s = table
+        (out / "inlet.csv").write_text(f"time_s,velocity_m_s\n0,0\n{ramp_s!r},{u!r}\n1e6,{u!r}\n")
+        overrides = overrides + [f"inlet.table_csv={(out / 'inlet.csv').resolve()}"]
+    cmd = [str(BALLAST), "run", str(case), "--out", str(out), "-q"]
+    for o in overrides:
+        cmd += ["--set", o]
+    env = dict(os.environ, OMP_NUM_THREADS="1")
+    p = subprocess.run(cmd, env=env, capture_output=True, text=True)
+    (out / "ballast.log").write_text(" ".join(cmd) + "\n" + p.stdout + p.stderr + f"\nexit {p.returncode}\n")
+    return out
+
+
+def end_steps(case, overrides):
+    """The run.end_time_s that gives STEPS steps at the dt this scene derives."""
+    cmd = [str(BALLAST), "check", str(case)] + sum((["--set", o] for o in overrides), [])
+    text = subprocess.run(cmd, capture_output=True, text=True, env=dict(os.environ, OMP_NUM_THREADS="1")).stdout
+    dt = float(next(l for l in text.splitlines() if l.startswith("dt ")).split()[1])
+    return STEPS * dt
+
+
+def main_fluid(work, jobs):
+    with cf.ThreadPoolExecutor(jobs) as pool:
+        futs = [pool.submit(run, HERE / "pipe_slurry.toml", o, work / "fluid" / n, t) for n, _, o, t in fluid_points()]
+        for i, f in enumerate(cf.as_completed(futs)):
+            print(f"{i + 1}/{len(futs)} {f.result().name}", flush=True)
+
+
+def main_stones(work, jobs):
+    with cf.ThreadPoolExecutor(jobs) as pool:
+        futs = []
+        for n, _, case, o, steps in stone_points():
+            out = work / "stones" / n
+            if not (out / "summary.json").exists():
+                dt_fixed = o + [f"run.end_time_s={end_steps(case, o)!r}"]
+                futs.append(pool.submit(run, case, dt_fixed, out))
+        for i, f in enumerate(cf.as_completed(futs)):
+            print(f"{i + 1}/{len(futs)} {f.result().name}", flush=True)
+
+
+def outcome(out):
+    s = json.loads((out / "summary.json").read_text())
+    d, r = s["derived"], s.get("results", {})
+    row = {"status": s["status"], "steps_done": r.get("steps_done", 0), "steps": d["steps"],
+           "tau_floor": d.get("tau_min"), "mach": d.get("max_mach"),
+           "cells_at_floor_last": r.get("last_cells_at_viscosity_floor", ""),
+           "max_velocity_over_inlet": "", "wall_s": s.get("performance", {}).get("wall_time_s", "")}
+    if r.get("last_inlet_velocity_m_s"):
+        row["max_velocity_over_inlet"] = round(r["last_max_velocity_m_s"] / r["last_inlet_velocity_m_s"], 3)
+    log = (out / "ballast.log").read_text() if (out / "ballast.log").exists() else ""
+    row["message"] = next((l for l in log.splitlines() if "unstable at step" in l), "")[:200]
+    return row
+
+
+def main_report(work):
+    docs = ROOT / "docs" / "stability"
+    docs.mkdir(parents=True, exist_ok=True)
+    rows = []
+    for n, p, _, _ in fluid_points():
+        out = work / "fluid" / n
+        if (out / "summary.json").exists():
+            rows.append({**p, **outcome(out)})
+    write_csv(docs / "map.csv", rows)
+    srows = []
+    for n, p, _, _, _ in stone_points():
+        out = work / "stones" / n
+        if (out / "summary.json").exists():
+            srows.append({**p, **outcome(out)})
+    write_csv(docs / "stones.csv", srows)
+    lines = tables(rows, srows)
+    (docs / "tables.md").write_text("\n".join(lines) + "\n")
+    plot(rows, docs / "map.png")
+    print("\n".join(lines))
+
+
+def write_csv(path, rows):
+    if not rows:
+        return
+    keys = list(rows[0].keys())
+    tmp = path.with_suffix(".tmp")
+    with tmp.open("w", newline="") as f:
+        w = csv.DictWriter(f, keys)
+        w.writeheader()
+        w.writerows(rows)
+    tmp.replace(path)
+
+
+def tables(rows, srows):
+    out = ["<!-- written by cases/stability/map.py report; do not edit -->", ""]
+    for op in OPERATORS:
+        for les in (False, True):
+            sel = [r for r in rows if r["collision"] == op and r["les"] == les]
+            if not sel:
+                continue
+            out += [f"### {op}, LES {'on' if les else 'off'}: steps completed of 20 000 (tau_floor - 1/2 below)", "",
+                    "| u (m/s) \\ Ma | " + " | ".join(f"{m:g}" for m in MACHS) + " |",
+                    "|---|" + "---:|" * len(MACHS)]
+            for u in VELOCITIES:
+                cells = []
+                for m in MACHS:
+                    r = next((r for r in sel if r["u"] == u and r["mach"] == m), None)
+                    if r is None:
+                        cells.append("")
+                    else:
+                        mark = "ok" if r["status"] == "completed" else f"**{r['steps_done']}**"
+                        cells.append(f"{mark} ({r['tau_floor'] - 0.5:.1e})")
+                out.append(f"| {u:g} | " + " | ".join(cells) + " |")
+            out.append("")
+    out += ["### Limits per operator", "",
+            "| operator | LES | smallest tau_floor - 1/2 that ran | largest Ma that ran | largest u at Ma 0.1 that ran | first failure (smallest tau) |",
+            "|---|---|---:|---:|---:|---|"]
+    for op in OPERATORS:
+        for les in (False, True):
+            sel = [r for r in rows if r["collision"] == op and r["les"] == les]
+            ok = [r for r in sel if r["status"] == "completed"]
+            bad = sorted([r for r in sel if r["status"] != "completed"], key=lambda r: r["tau_floor"], reverse=True)
+            if not sel:
+                continue
+            tmin = min((r["tau_floor"] - 0.5 for r in ok), default=float("nan"))
+            mmax = max((r["mach"] for r in ok), default=float("nan"))
+            umax = max((r["u"] for r in ok if abs(r["mach"] - 0.1) < 1e-9), default=float("nan"))
+            first = f"u {bad[0]['u']:g}, Ma {bad[0]['mach']:g}, tau-1/2 {bad[0]['tau_floor'] - 0.5:.1e}" if bad else "none"
+            out.append(f"| {op} | {'on' if les else 'off'} | {tmin:.1e} | {mmax:g} | {umax:g} | {first} |")
+    out.append("")
+    if srows:
+        out += ["### Stones: dense beds and density ratios (20 000 steps each)", "",
+                "| case | route | operator | Cv (%) / density ratio | steps done | status | wall (s) |",
+                "|---|---|---|---:|---:|---|---:|"]
+        for r in srows:
+            v = r.get("cv_percent", r.get("density_ratio"))
+            out.append(f"| {r['kind']} | {r['route']} | {r['collision']} | {v:g} | {r['steps_done']} | {r['status']} | "
+                       f"{float(r['wall_s'] or 0):.0f} |")
+        out.append("")
+    return out
+
+
+def plot(rows, path):
+    try:
+        import matplotlib
+        matplotlib.use("Agg")
+        import matplotlib.pyplot as plt
+    except ImportError:
+        print("matplotlib missing: no map.png", file=sys.stderr)
+        return
+    fig, axes = plt.subplots(2, 3, figsize=(12, 7), sharex=True, sharey=True)
+    for j, op in enumerate(OPERATORS):
+        for i, les in enumerate((False, True)):
+            ax = axes[i][j]
+            for r in rows:
+                if r["collision"] != op or r["les"] != les:
+                    continue
+                ok = r["status"] == "completed"
+                ax.scatter(r["tau_floor"] - 0.5, r["mach"], marker="o" if ok else "x", c="tab:green" if ok else "tab:red",
+                           s=40)
+            ax.set_xscale("log")
+            ax.set_title(f"{op}, LES {'on' if les else 'off'}")
+            ax.grid(alpha=0.3)
+            if i == 1:
+                ax.set_xlabel("tau at the viscosity floor - 1/2")
+            if j == 0:
+                ax.set_ylabel("Mach number")
+    fig.suptitle("Paper pipe, slurry, 15 mm cells: o ran 20 000 steps, x stopped unstable")
+    fig.tight_layout()
+    tmp = path.with_name(path.stem + ".tmp.png")
+    fig.savefig(tmp, dpi=110)
+    tmp.replace(path)
+
+
+if __name__ == "__main__":
+    ap = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
+    ap.add_argument("part", choices=["fluid", "stones", "report"])
+    ap.add_argument("--work", default=str(ROOT / "out" / "stability"))
+    ap.add_argument("--jobs", type=int, default=2)
+    a = ap.parse_args()
+    work = Path(a.work).resolve()
+    if a.part == "fluid":
+        main_fluid(work, a.jobs)
+    elif a.part == "stones":
+        main_stones(work, a.jobs)
+    else:
+        main_report(work)
