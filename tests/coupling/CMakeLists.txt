@@ -25,7 +25,12 @@ ballast_test(resolved_tests LABEL unit LIBS ballast_coupling SOURCES
 ballast_test(resolved_validation_tests LABEL validation LIBS ballast_coupling SOURCES
   resolved/test_periodic_sphere_drag.cpp
   resolved/test_fixed_sphere_drag.cpp
-  resolved/test_settling_array.cpp)
+  resolved/test_settling_array.cpp
+  resolved/test_settling_box.cpp
+  resolved/SettlingBox.cpp)
+# The closed-box settling at 8/12/16/24 cells per diameter (cases/resolved/settling_box.sh).
+add_executable(settling_box_study resolved/settling_box_study.cpp resolved/SettlingBox.cpp)
+target_link_libraries(settling_box_study PRIVATE ballast_coupling CLI11::CLI11)
 
 # The default pick-up scene against the paper (~25 s): label validation.
 ballast_test(pickup_scene_tests LABEL validation LIBS ballast_coupling SOURCES run/test_pickup_scene.cpp)
