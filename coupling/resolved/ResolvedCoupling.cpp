@@ -92,17 +92,26 @@ void ResolvedCoupling::step() {
   const bool average = p_.averageTwoSteps && previousLoad_.size() == load_.size();
   hydroForce_.assign(P.size(), Eigen::Vector3d::Zero());
   totalForce_.assign(P.size(), Eigen::Vector3d::Zero());
+  torque_.assign(P.size(), Eigen::Vector3d::Zero());
   for (std::size_t i = 0; i < P.size(); ++i) {
     HydroLoad h = load_[i];
     if (average) h.force = 0.5 * (h.force + previousLoad_[i].force), h.torque = 0.5 * (h.torque + previousLoad_[i].torque);
     hydroForce_[i] = h.force * forceScale;
     const double V = 4.0 / 3.0 * M_PI * std::pow(P.radius[i], 3);
     const Eigen::Vector3d buoyancy = -p_.fluidDensity_kg_m3 * V * p_.gravity_m_s2;  // F_b = -rho_f V g
-    totalForce_[i] = hydroForce_[i] + buoyancy + (p_.lubrication ? lubricationOn(i) : Eigen::Vector3d::Zero());
-    world_.setExternalForce(i, totalForce_[i], h.torque * torqueScale);
+    totalForce_[i] = hydroForce_[i] + buoyancy;
+    torque_[i] = h.torque * torqueScale;
   }
   previousLoad_ = load_;
-  for (int s = 0; s < subcycles_; ++s) world_.step(p_.dt_s / subcycles_);
+  // The lubrication force is re-evaluated in every DEM sub-step from the current gap and
+  // velocities: its damping time m / (6 pi mu a^2 / h) falls below the fluid step as h -> h_min
+  // (6.6e-4 s against dt = 1.3e-3 s for the ten Cate sphere at h = 0.01 a), so held over the fluid
+  // step it overshoots and pumps energy into a stone resting on a wall.
+  for (int s = 0; s < subcycles_; ++s) {
+    for (std::size_t i = 0; i < P.size(); ++i)
+      world_.setExternalForce(i, totalForce_[i] + (p_.lubrication ? lubricationOn(i) : Eigen::Vector3d::Zero()), torque_[i]);
+    world_.step(p_.dt_s / subcycles_);
+  }
 }
 
 }  // namespace ballast::coupling

@@ -8,8 +8,8 @@
 //      (damps the explicit-coupling oscillation of light stones, Ladd & Verberg 2001 Sec. 5);
 //   4. plus buoyancy F_b = -rho_f V g (the fluid has no gravity: it solves for p - rho_f g.x, so
 //      the hydrostatic part of the pressure force is added here), plus the lubrication correction
-//      for gaps below one cell (lubrication/);
-//   5. the DEM runs `subcycles` steps of dt_fluid / subcycles with that load held constant.
+//      for gaps below one cell (lubrication/), evaluated in every DEM sub-step;
+//   5. the DEM runs `subcycles` steps of dt_fluid / subcycles with the hydrodynamic load held.
 // Units: positions in m, the lattice's global cell (0,0,0) has its lower corner at `origin_m`.
 #include <Eigen/Core>
 #include <vector>
@@ -49,7 +49,8 @@ class ResolvedCoupling {
 
   void step();  // one fluid step + its DEM sub-cycles
 
-  // Hydrodynamic load (momentum exchange only, SI) and the total external load given to the DEM.
+  // Hydrodynamic load (momentum exchange only, SI) and that plus buoyancy (the lubrication force,
+  // re-evaluated in each DEM sub-step, comes on top).
   const std::vector<Eigen::Vector3d>& hydroForce() const { return hydroForce_; }
   const std::vector<Eigen::Vector3d>& externalForce() const { return totalForce_; }
   const MappingMassReport& massReport() const { return mass_; }
@@ -67,7 +68,7 @@ class ResolvedCoupling {
   SphereMapping mapping_;
   std::vector<LatticeSphere> spheres_;
   std::vector<HydroLoad> load_, previousLoad_;
-  std::vector<Eigen::Vector3d> hydroForce_, totalForce_;
+  std::vector<Eigen::Vector3d> hydroForce_, totalForce_, torque_;
   MappingMassReport mass_;
   int subcycles_ = 1;
   bool mapped_ = false;

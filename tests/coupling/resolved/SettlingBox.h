@@ -36,6 +36,12 @@ struct SettlingBoxCase {
   SphereBoundary boundary = SphereBoundary::Bouzidi;
   bool averageTwoSteps = true;     // rho_s / rho_f = 1.16: the light-stone damping of the coupling
   double maxTime_s = 3.0;          // stops earlier once the sphere is within one diameter of the bottom
+  // Approach tests: run on until the sphere(s) rest on the bottom (a DEM wall with the paper's
+  // Table 3 stone-wall coefficients and stone-wall lubrication), and optionally release a second
+  // sphere two diameters above the first, 0.1 d off axis (drafting, kissing, tumbling); the pair
+  // then starts 2 d lower (gap 90 mm) so that both fit in the box.
+  bool untilRest = false;
+  bool secondSphere = false;
 };
 
 struct SettlingBoxResult {
@@ -46,7 +52,11 @@ struct SettlingBoxResult {
   long steps = 0;
   bool finite = true;
   double wallSeconds = 0.0;
-  std::vector<std::array<double, 3>> series;  // t (s), gap above the bottom (m), v_z (m/s)
+  std::vector<std::array<double, 3>> series;  // t (s), gap above the bottom (m), v_z (m/s) of sphere 0
+  double minWallGap_m = 1e9;   // smallest surface gap of any sphere to the bottom (negative: overlap)
+  double minPairGap_m = 1e9;   // smallest surface gap between the two spheres
+  double finalSpeed_m_s = 0.0; // largest sphere speed at the end
+  double maxOverlapAllowed_m = 0.0;  // Hertz overlap of an undamped impact at the fastest speed seen
 };
 
 SettlingBoxResult settleInTenCateBox(const SettlingBoxCase& c);

@@ -18,12 +18,16 @@ int main(int argc, char** argv) {
   CLI::App app{"closed-box settling vs ten Cate et al. (2002)"};
   std::vector<double> cells{8, 12, 16, 24};
   std::string fluidName = "E2", boundary = "bouzidi", out = "settling_box";
-  bool noAverage = false;
+  bool noAverage = false, untilRest = false, two = false;
+  double maxTime = 0.0;
   app.add_option("--cells", cells, "cells per diameter")->delimiter(',');
   app.add_option("--fluid", fluidName, "ten Cate fluid E1..E4")->check(CLI::IsMember({"E1", "E2", "E3", "E4"}));
   app.add_option("--boundary", boundary, "sphere boundary")->check(CLI::IsMember({"bouzidi", "simple"}));
   app.add_flag("--no-average", noAverage, "hold the last step's load instead of the mean of two");
   app.add_option("--out", out, "output folder");
+  app.add_flag("--until-rest", untilRest, "run on until the sphere rests on the bottom wall");
+  app.add_flag("--two", two, "a second sphere two diameters above the first");
+  app.add_option("--max-time", maxTime, "s (default: the case's)");
   CLI11_PARSE(app, argc, argv);
   std::filesystem::create_directories(out);
   std::ostringstream table;
@@ -35,6 +39,9 @@ int main(int argc, char** argv) {
     c.cellsPerDiameter = n;
     c.boundary = boundary == "simple" ? SphereBoundary::Simple : SphereBoundary::Bouzidi;
     c.averageTwoSteps = !noAverage;
+    c.untilRest = untilRest;
+    c.secondSphere = two;
+    if (maxTime > 0) c.maxTime_s = maxTime;
     const auto r = settleInTenCateBox(c);
     std::printf("%s %4.0f cells/d: u_max %.5f m/s (measured %.5f, %+.2f %%) at t %.3f s, tau %.4f, %d x %d x %d, %ld steps, %.0f s\n",
                 fluidName.c_str(), n, r.uMax_m_s, r.reference_m_s, 100 * r.error, r.tAtMax_s, r.tau, r.cells[0], r.cells[1],

@@ -30,3 +30,27 @@ TEST(SettlingBox, TenCateE2At8CellsPerDiameter) {
   const double descent = r.series.back()[1] - r.series.front()[1];
   EXPECT_NEAR(descent / fall, 1.0, 0.01);
 }
+
+// Two-stone and stone-wall approach (issue 4): the E2 sphere and a second one released two
+// diameters above it (0.1 d off axis) fall, the trailing one drafts onto the leading one, both
+// land on the bottom (a DEM wall with stone-wall lubrication) and come to rest. Checked: the run
+// stays finite; no spurious penetration, i.e. no stone-stone or stone-wall overlap beyond the
+// Hertz overlap of an undamped impact at the fastest speed of the run (Johnson 1985; ~2.6e-5 m
+// here, 1/70 of a cell: the lubrication brakes the real impacts below it, a stone pushed into the
+// wall cells by a wrong force would overlap by a cell); and at the end every sphere is at rest
+// (speed below 2 % of u_max).
+TEST(SettlingBox, TwoSpheresLandOnTheBottomWithoutPenetration) {
+  SettlingBoxCase c;
+  c.cellsPerDiameter = 8.0;
+  c.untilRest = true;
+  c.secondSphere = true;
+  c.maxTime_s = 4.0;
+  const auto r = settleInTenCateBox(c);
+  std::printf("two spheres, 8 cells/d: min pair gap %.3e m, min wall gap %.3e m (allowed > -%.3e), final speed %.2e m/s "
+              "(u_max %.4f), %ld steps, %.1f s\n",
+              r.minPairGap_m, r.minWallGap_m, r.maxOverlapAllowed_m, r.finalSpeed_m_s, r.uMax_m_s, r.steps, r.wallSeconds);
+  ASSERT_TRUE(r.finite);
+  EXPECT_GT(r.minPairGap_m, -r.maxOverlapAllowed_m);
+  EXPECT_GT(r.minWallGap_m, -r.maxOverlapAllowed_m);
+  EXPECT_LT(r.finalSpeed_m_s, 0.02 * r.uMax_m_s);
+}
