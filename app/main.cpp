@@ -66,7 +66,10 @@ int check(const coupling::Scene& s) {
                                                               : "low-Re k-epsilon (Lam-Bremhorst)",
                 d.model.rans.inletIntensity, d.model.rans.inletLengthScale, d.model.rans.nuTMax,
                 0.5 + 3.0 * d.model.rans.nuTMax);
-  std::printf("tau limit        %.6f for this operator\n", d.tauLimit);
+  std::printf("stability map    tau >= %.7f, Mach <= %.2f for this operator%s (docs/stability.md); this scene: tau %.7f "
+              "(margin %.3g x in tau - 1/2), Mach %.3f (margin %.3g x)\n",
+              d.tauLimit, d.machLimit, d.model.les || d.model.rans.model != lbm::RansModel::None ? " with an eddy viscosity" : "",
+              d.tauMin, (d.tauMin - 0.5) / (d.tauLimit - 0.5), d.mach, d.machLimit / d.mach);
   std::printf("memory           %.1f MiB (%.0f B per cell)\n", d.memoryBytes / 1048576.0, d.bytesPerCell);
   const double mlups = probeMlups(d.model);
   const double fluidFraction = s.domain.pipe ? 3.14159265 / 4.0 * std::pow(2 * d.pipeRadiusCells, 2) / (double(n[0]) * n[1]) : 1.0;

@@ -7,6 +7,7 @@ add_library(ballast_coupling STATIC
   scene/CaseReader.cpp
   scene/Scene.cpp
   scene/Derived.cpp
+  scene/StabilityMap.cpp
   output/AtomicFile.cpp
   output/VtkSeries.cpp
   output/SeriesTable.cpp

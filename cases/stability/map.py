@@ -35,6 +35,9 @@ RAMP_STEPS = 2000
 DX = 0.015
 OPERATORS = ["bgk", "trt", "regularized"]
 VELOCITIES = [1.0, 2.0, 3.5, 7.0, 14.0]     # m/s; the paper's range is 0.3-3.5 (Sec. 2.4)
+# BGK runs every velocity; TRT and regularized only 3.5-14 m/s (their tau at 1-2 m/s is met by the
+# faster rows at a larger Ma, and each stable point costs ~1 min on this 2-core machine).
+FAST_ONLY = {"trt", "regularized"}
 MACHS = [0.05, 0.1, 0.2, 0.3, 0.4]
 
 
@@ -42,6 +45,8 @@ def fluid_points():
     for op in OPERATORS:
         for les in (False, True):
             for u in VELOCITIES:
+                if op in FAST_ONLY and u < 3.5:
+                    continue
                 for ma in MACHS:
                     dt = ma * DX / (math.sqrt(3.0) * u)
                     name = f"{op}_les{int(les)}_u{u:g}_ma{ma:g}"
@@ -54,20 +59,26 @@ def stone_points():
     """Dense beds (unresolved 30 mm group, Eq. 14 staircase) and density ratios (both routes)."""
     group = ROOT / "cases" / "unresolved" / "slurry_group_30mm_section.toml"
     section_m3 = math.pi / 4 * 0.3 ** 2 * 0.6
-    for cv in (8.0, 16.0, 24.0):
+    # Cv 8 % (the paper's 30 kg in 2 m) and 24 % (the paper's densest) with the default operator, 24 %
+    # also with TRT; a 24 % bed of 720 stones costs ~15 min for 20 000 steps here.
+    for cv, op in ((8.0, "regularized"), (24.0, "regularized"), (24.0, "trt")):
         mass = cv / 100 * section_m3 * 2650.0
-        for op in ("regularized", "trt"):
+        if True:
             yield (f"bed_cv{cv:g}_{op}", {"kind": "dense bed", "route": "unresolved", "collision": op, "cv_percent": cv},
                    group, [f"stones.total_mass_kg={mass:.4f}", f"lattice.collision={op}",
                            "lattice.stability_limit=warn", "output.vtk_every_s=0", "checkpoint.every_s=0"], STEPS)
     single = ROOT / "cases" / "default.toml"
     resolved = ROOT / "cases" / "crosscheck" / "single_20mm_viscous_resolved.toml"
+    # Density ratios: the ends of the paper's range on both routes and the middle on the cheap
+    # unresolved one (the resolved ten Cate sphere at 1.16 is in docs/resolved.md).
     for ratio in (1.1, 1.5, 2.0, 2.7):
         rho = ratio * 1100.0
         yield (f"ratio{ratio:g}_unresolved", {"kind": "density ratio", "route": "unresolved", "collision": "regularized",
                                                "density_ratio": ratio}, single,
                [f"stones.density_kg_m3={rho:g}", "lattice.stability_limit=warn", "output.vtk_every_s=0",
                 "checkpoint.every_s=0"], STEPS)
+        if ratio not in (1.1, 2.7):
+            continue
         yield (f"ratio{ratio:g}_resolved", {"kind": "density ratio", "route": "resolved", "collision": "trt",
                                              "density_ratio": ratio}, resolved,
                [f"stones.density_kg_m3={rho:g}", "output.vtk_every_s=0"], STEPS)
@@ -111,7 +122,8 @@ def main_stones(work, jobs):
         for n, _, case, o, steps in stone_points():
             out = work / "stones" / n
             if not (out / "summary.json").exists():
-                dt_fixed = o + [f"run.end_time_s={end_steps(case, o)!r}"]
+                dt = end_steps(case, o) / STEPS  # pin dt: a shorter end time would change a derived dt
+                dt_fixed = o + [f"lattice.dt_s={dt!r}", f"run.end_time_s={STEPS * dt!r}"]
                 futs.append(pool.submit(run, case, dt_fixed, out))
         for i, f in enumerate(cf.as_completed(futs)):
             print(f"{i + 1}/{len(futs)} {f.result().name}", flush=True)
@@ -186,7 +198,7 @@ def tables(rows, srows):
                 out.append(f"| {u:g} | " + " | ".join(cells) + " |")
             out.append("")
     out += ["### Limits per operator", "",
-            "| operator | LES | smallest tau_floor - 1/2 that ran | largest Ma that ran | largest u at Ma 0.1 that ran | first failure (smallest tau) |",
+            "| operator | LES | smallest tau_floor - 1/2 that ran | largest Ma that ran | largest u at Ma 0.1 that ran | failure with the largest tau_floor - 1/2 |",
             "|---|---|---:|---:|---:|---|"]
     for op in OPERATORS:
         for les in (False, True):
@@ -195,8 +207,12 @@ def tables(rows, srows):
             bad = sorted([r for r in sel if r["status"] != "completed"], key=lambda r: r["tau_floor"], reverse=True)
             if not sel:
                 continue
-            tmin = min((r["tau_floor"] - 0.5 for r in ok), default=float("nan"))
-            mmax = max((r["mach"] for r in ok), default=float("nan"))
+            if not ok:
+                out.append(f"| {op} | {'on' if les else 'off'} | none ran | none ran | none ran | "
+                           f"u {bad[0]['u']:g}, Ma {bad[0]['mach']:g}, tau-1/2 {bad[0]['tau_floor'] - 0.5:.1e} |")
+                continue
+            tmin = min(r["tau_floor"] - 0.5 for r in ok)
+            mmax = max(r["mach"] for r in ok)
             umax = max((r["u"] for r in ok if abs(r["mach"] - 0.1) < 1e-9), default=float("nan"))
             first = f"u {bad[0]['u']:g}, Ma {bad[0]['mach']:g}, tau-1/2 {bad[0]['tau_floor'] - 0.5:.1e}" if bad else "none"
             out.append(f"| {op} | {'on' if les else 'off'} | {tmin:.1e} | {mmax:g} | {umax:g} | {first} |")

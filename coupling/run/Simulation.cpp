@@ -262,6 +262,8 @@ void Simulation::writeSummary(const RunResult& r) {
                   {"tau_min", d.tauMin},
                   {"tau_max", d.tauMax},
                   {"tau_stability_limit", d.tauLimit},
+                  {"mach_stability_limit", d.machLimit},
+                  {"stones_volume_fraction", d.solidFraction},
                   {"memory_MiB", d.memoryBytes / 1048576.0},
                   {"warnings", d.warnings}};
   if (d.model.powerLaw) {

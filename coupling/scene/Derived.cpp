@@ -1,5 +1,7 @@
 #include "coupling/scene/Derived.h"
 
+#include "coupling/scene/StabilityMap.h"
+
 #include <algorithm>
 #include <cmath>
 #include <sstream>
@@ -23,16 +25,6 @@ double peakProfile(const Scene& s) {
   return (3.0 * n + 1.0) / (n + 1.0);
 }
 }  // namespace
-
-double tauStabilityLimit(lbm::CollisionKind op, bool les) {
-  // Preliminary limits from the stability runs of docs/stability.md (paper pipe, slurry, 20k steps).
-  switch (op) {
-    case lbm::CollisionKind::BGK: return les ? 0.5005 : 0.51;
-    case lbm::CollisionKind::TRT: return les ? 0.5001 : 0.505;
-    case lbm::CollisionKind::Regularized: return les ? 0.50001 : 0.5001;
-  }
-  return 0.51;
-}
 
 Derived derive(const Scene& s) {
   Derived d;
@@ -106,16 +98,29 @@ Derived derive(const Scene& s) {
                                           fmt(d.mach * d.mach * 100, 2) + " %");
 
   const bool eddyViscosity = m.les || m.rans.model != lbm::RansModel::None;
-  d.tauLimit = tauStabilityLimit(m.collision, eddyViscosity);
+  const StabilityEnvelope envelope = stabilityEnvelope(m.collision, eddyViscosity);
+  d.tauLimit = envelope.tauMin;
+  d.machLimit = envelope.machMax;
+  if (d.mach > d.machLimit)
+    d.warnings.push_back("Mach " + fmt(d.mach, 3) + " is above " + fmt(d.machLimit, 3) + ", the largest that ran 20 000 steps with "
+                         "this operator" + std::string(eddyViscosity ? " and LES" : "") + " in the stability map "
+                         "(docs/stability.md): use a smaller lattice.dt_s or lattice.target_mach");
   if (d.tauMin < d.tauLimit) {
     // At fixed Mach (dt ~ dx) tau - 1/2 ~ 1/dx: the dx that reaches the limit.
     const double dxOk = dx * (d.tauMin - 0.5) / (d.tauLimit - 0.5);
     std::string remedies;  // only those this scene has not taken yet
     if (!eddyViscosity) remedies += "turn les.enabled = true, ";
     if (m.collision != lbm::CollisionKind::Regularized) remedies += "use lattice.collision = \"regularized\", ";
-    const std::string why = "relaxation time " + fmt(d.tauMin, 6) + " (at the " +
+    // At fixed dx tau - 1/2 ~ dt ~ Mach: a larger Mach within the map is the cheaper remedy.
+    const double machOk = d.mach * (d.tauLimit - 0.5) / (d.tauMin - 0.5);
+    if (machOk <= d.machLimit)
+      remedies += (s.dt_s > 0.0 ? "use lattice.dt_s >= " + fmt(1.01 * dt * machOk / d.mach, 4) + " s"
+                                : "use lattice.target_mach >= " + fmt(1.01 * machOk, 3)) +
+                  " (the map ran up to Mach " + fmt(d.machLimit, 2) + "), ";
+    const std::string why = "relaxation time " + fmt(d.tauMin, 8) + " (tau - 1/2 = " + fmt(d.tauMin - 0.5, 2) + ", at the " +
                     (s.fluid.powerLaw ? std::string("viscosity floor") : std::string("fluid viscosity")) +
-                    ") is below " + fmt(d.tauLimit, 6) + ", the stability limit of lattice.collision = \"" +
+                    ") is below " + fmt(d.tauLimit, 8) + " (tau - 1/2 = " + fmt(d.tauLimit - 0.5, 2) +
+                    "), the stability limit (docs/stability.md) of lattice.collision = \"" +
                     (m.collision == lbm::CollisionKind::BGK ? "bgk" : m.collision == lbm::CollisionKind::TRT ? "trt" : "regularized") +
                     "\"" + (eddyViscosity ? " with an eddy viscosity" : " without an eddy viscosity") + ": " + remedies +
                     (remedies.empty() ? "use" : "or") + " a finer lattice.dx_m <= " +
@@ -154,6 +159,18 @@ Derived derive(const Scene& s) {
     d.kernelCells = 4.0 / 3.0 * M_PI * std::pow(d.kernelRadiusCells + 0.87, 3);  // cells a kernel touches
     d.stoneCount = s.stones.count > 0 ? double(s.stones.count)
                                       : std::round(s.stones.totalMass_kg / (s.stones.density_kg_m3 * M_PI / 6.0 * std::pow(dStone, 3)));
+    const double domainVolume = s.domain.pipe ? M_PI / 4.0 * std::pow(s.domain.diameter_m, 2) * s.domain.height_m
+                                              : s.domain.box_m[0] * s.domain.box_m[1] * s.domain.box_m[2];
+    d.solidFraction = d.stoneCount * M_PI / 6.0 * std::pow(dStone, 3) / domainVolume;
+    if (d.solidFraction > kDensestBedMapped)
+      d.warnings.push_back("the stones fill " + fmt(100 * d.solidFraction, 3) + " % of the domain, more than the densest bed of "
+                           "the stability map (" + fmt(100 * kDensestBedMapped, 3) + " %, docs/stability.md)");
+    const double ratio = s.stones.density_kg_m3 / rho;
+    if (ratio < kDensityRatioMapped[0] || ratio > kDensityRatioMapped[1])
+      d.warnings.push_back("stone / fluid density ratio " + fmt(ratio, 3) + " is outside the stability map's " +
+                           fmt(kDensityRatioMapped[0], 2) + " - " + fmt(kDensityRatioMapped[1], 2) + " (docs/stability.md)" +
+                           std::string(ratio < kDensityRatioMapped[0] && s.coupling.resolved
+                                           ? ": light resolved stones need coupling.average_two_steps = true" : ""));
     if (d.kernelRadiusCells > d.pipeRadiusCells)
       d.warnings.push_back("the stones' kernel (radius " + fmt(d.kernelRadiusCells, 3) + " cells) is wider than the pipe (radius " +
                            fmt(d.pipeRadiusCells, 3) + " cells): the self-induced velocity correction assumes an unbounded "

@@ -24,16 +24,15 @@ struct Derived {
   double tauNewtonian = 0.0;                 // Newtonian
   double tauMin = 0.0, tauMax = 0.0;
   double gammaFloor_1_s = 0.0, gammaCap_1_s = 0.0;
-  double tauLimit = 0.5;                     // smallest tau the operator is trusted at
+  double tauLimit = 0.5;                     // smallest tau the operator is trusted at (StabilityMap.h)
+  double machLimit = 0.3;                    // largest Mach the stability map ran with this operator
   double bytesPerCell = 0.0, memoryBytes = 0.0;
   // [stones]: size on the lattice, the kernel that spreads each stone, the group size.
   double stoneDiameterCells = 0.0, kernelRadiusCells = 0.0, kernelCells = 0.0;
   double stoneCount = 0.0;
+  double solidFraction = 0.0;                // stones' volume / domain volume
   std::vector<std::string> warnings;
 };
-
-// Smallest relaxation time trusted for an operator, with and without LES (docs/stability.md).
-double tauStabilityLimit(lbm::CollisionKind op, bool les);
 
 Derived derive(const Scene& s);
 std::unique_ptr<lbm::Geometry> makeGeometry(const Scene& s, const Derived& d);

@@ -73,7 +73,7 @@ TEST(Derived, MachAboveLimitIsRefusedWithASuggestion) {
 
 TEST(Derived, TauTooCloseToHalfIsRefusedForTheOperator) {
   const auto e = refusal(kPipe, {"lattice.collision=bgk", "les.enabled=false"});
-  EXPECT_NE(e.find("below 0.51, the stability limit of lattice.collision = \"bgk\" without an eddy viscosity"), std::string::npos) << e;
+  EXPECT_NE(e.find("below 0.51 (tau - 1/2 = 0.01), the stability limit (docs/stability.md) of lattice.collision = \"bgk\" without an eddy viscosity"), std::string::npos) << e;
   EXPECT_NE(e.find("turn les.enabled = true"), std::string::npos) << e;
 }
 
@@ -83,7 +83,53 @@ TEST(Derived, StabilityLimitWarnRunsBelowTheLimitWithTheRefusalAsWarning) {
   const Derived d = deriveFrom(kPipe, {"lattice.collision=bgk", "les.enabled=false", "lattice.stability_limit=warn"});
   EXPECT_LT(d.tauMin, d.tauLimit);
   bool found = false;
-  for (const auto& w : d.warnings) found |= w.find("below 0.51, the stability limit") != std::string::npos;
+  for (const auto& w : d.warnings) found |= w.find("below 0.51 (tau - 1/2 = 0.01), the stability limit") != std::string::npos;
   EXPECT_TRUE(found);
   EXPECT_NE(refusal(kPipe, {"lattice.stability_limit=ignore"}).find("lattice.stability_limit"), std::string::npos);
+}
+
+// The stability map (docs/stability.md, coupling/scene/StabilityMap.cpp): TRT with LES ran
+// 20 000 steps at Ma 0.1 but not at 0.2 in the paper's pipe; a scene at Ma 0.2 is derived with a
+// warning naming the map; the regularized operator with LES ran at 0.3, so the same Mach is quiet.
+TEST(Derived, MachAboveTheStabilityMapWarns) {
+  const auto warned = [](const Derived& d) {
+    for (const auto& w : d.warnings)
+      if (w.find("largest that ran 20 000 steps") != std::string::npos) return true;
+    return false;
+  };
+  const Derived trt = deriveFrom(kPipe, {"lattice.collision=trt", "lattice.target_mach=0.2"});
+  EXPECT_DOUBLE_EQ(trt.machLimit, 0.1);
+  EXPECT_TRUE(warned(trt));
+  EXPECT_FALSE(warned(deriveFrom(kPipe, {"lattice.target_mach=0.2"})));
+  EXPECT_FALSE(warned(deriveFrom(kPipe, {"lattice.collision=trt", "lattice.target_mach=0.1"})));
+}
+
+// Below the smallest tau_floor the map ran with (regularized + LES: tau - 1/2 = 3.7e-6), the scene
+// is refused: 3.5 m/s at Ma 0.01 gives tau - 1/2 = 3 nu dt/dx^2 = 3.0e-6, at Ma 0.015 4.5e-6 runs;
+// the refusal offers the Mach number that reaches the limit.
+TEST(Derived, TauBelowTheStabilityMapIsRefused) {
+  const Derived ok = deriveFrom(kPipe, {"lattice.target_mach=0.015"});
+  EXPECT_GT(ok.tauMin, ok.tauLimit);
+  const auto e = refusal(kPipe, {"lattice.target_mach=0.01"});
+  EXPECT_NE(e.find("below 0.5000037 (tau - 1/2 = 3.7e-06), the stability limit"), std::string::npos) << e;
+  EXPECT_NE(e.find("use lattice.target_mach >= 0.0125"), std::string::npos) << e;
+}
+
+// Stone scenes outside what the map ran: a bed denser than Cv 24 % (100 kg of 30 mm stones in the
+// 2 m pipe, V = pi/4 0.3^2 2 = 0.1414 m^3: 100 / 2650 / 0.1414 = 26.7 %) and a density ratio
+// 1150 / 1100 = 1.045 < 1.1 each give a warning; 30 kg of rho 2650 stones (8.0 %) none.
+TEST(Derived, StonesOutsideTheStabilityMapWarn) {
+  const std::string stones = std::string(kPipe) + "[stones]\ndiameter_m = 0.03\n";
+  const auto count = [](const Derived& d, const char* text) {
+    int k = 0;
+    for (const auto& w : d.warnings) k += w.find(text) != std::string::npos;
+    return k;
+  };
+  const Derived dense = deriveFrom(stones + "total_mass_kg = 100.0\n");
+  EXPECT_NEAR(dense.solidFraction, 100.0 / 2650.0 / (M_PI / 4 * 0.09 * 2.0), 2e-3);  // stone count rounds
+  EXPECT_EQ(count(dense, "densest bed of the stability map"), 1);
+  const Derived light = deriveFrom(stones + "total_mass_kg = 30.0\ndensity_kg_m3 = 1150.0\n");
+  EXPECT_EQ(count(light, "outside the stability map"), 1);
+  const Derived paper = deriveFrom(stones + "total_mass_kg = 30.0\n");
+  EXPECT_EQ(count(paper, "stability map"), 0);
 }

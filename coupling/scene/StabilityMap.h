@@ -1,0 +1,22 @@
+#pragma once
+// The stability map of docs/stability.md (cases/stability/map.py): what ran 20 000 steps in the
+// paper's 300 mm pipe with the slurry on the 15 mm grid (inlet 1-14 m/s, Ma 0.05-0.4), and which
+// stone scenes were run (dense beds, density ratios). derive() refuses a relaxation time below the
+// envelope and warns about a Mach number, bed or density ratio outside what the map covers.
+#include "lbm/Fluid.h"
+
+namespace ballast::coupling {
+
+struct StabilityEnvelope {
+  double tauMin = 0.5;   // smallest tau at the viscosity floor trusted (refused below)
+  double machMax = 0.3;  // largest Mach number that ran (warned above)
+  bool mapped = true;    // false: no point of the map ran (the limits are the validation tests')
+};
+
+// With an eddy viscosity (LES; RANS uses the same numbers but was not mapped) or without.
+StabilityEnvelope stabilityEnvelope(lbm::CollisionKind op, bool eddyViscosity);
+
+inline constexpr double kDensestBedMapped = 0.24;               // stones' volume / pipe-section volume
+inline constexpr double kDensityRatioMapped[2] = {1.1, 2.7};    // stone density / fluid density
+
+}  // namespace ballast::coupling
