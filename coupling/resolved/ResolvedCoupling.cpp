@@ -2,6 +2,7 @@
 
 #include <cmath>
 #include <stdexcept>
+#include <string>
 
 namespace ballast::coupling {
 
@@ -68,6 +69,34 @@ Eigen::Vector3d ResolvedCoupling::lubricationOn(std::size_t i) const {
     F += lubricationForce(lp, viscosityNear(mid), P.radius[i], h, P.velocity[i].dot(n), n);
   }
   return F;
+}
+
+std::vector<double> ResolvedCoupling::exportState() const {
+  std::vector<double> s{mapped_ ? 1.0 : 0.0, double(mass_.covered), double(mass_.uncovered), mass_.massRemoved,
+                        mass_.massAdded, mass_.initialSolidMass, double(previousLoad_.size())};
+  for (const HydroLoad& h : previousLoad_) s.insert(s.end(), {h.force[0], h.force[1], h.force[2], h.torque[0], h.torque[1], h.torque[2]});
+  for (std::int32_t o : mapping_.owners()) s.push_back(double(o));
+  return s;
+}
+
+void ResolvedCoupling::importState(const std::vector<double>& s) {
+  const std::size_t cells = fluid_.block().cellCount();
+  const std::size_t loads = s.size() >= 7 ? std::size_t(s[6]) : 0;
+  if (s.size() != 7 + 6 * loads + cells)
+    throw std::runtime_error("resolved coupling checkpoint holds " + std::to_string(s.size()) + " values, expected " +
+                             std::to_string(7 + 6 * loads + cells));
+  mapped_ = s[0] != 0.0;
+  mass_.covered = std::size_t(s[1]), mass_.uncovered = std::size_t(s[2]);
+  mass_.massRemoved = s[3], mass_.massAdded = s[4], mass_.initialSolidMass = s[5];
+  previousLoad_.assign(loads, HydroLoad{});
+  for (std::size_t k = 0; k < loads; ++k) {
+    const double* v = &s[7 + 6 * k];
+    previousLoad_[k].force = Eigen::Vector3d(v[0], v[1], v[2]);
+    previousLoad_[k].torque = Eigen::Vector3d(v[3], v[4], v[5]);
+  }
+  std::vector<std::int32_t> owners(cells);
+  for (std::size_t i = 0; i < cells; ++i) owners[i] = std::int32_t(s[7 + 6 * loads + i]);
+  mapping_.restore(fluid_, std::move(owners));
 }
 
 void ResolvedCoupling::step() {

@@ -58,6 +58,11 @@ class ResolvedCoupling {
   const SphereMapping& mapping() const { return mapping_; }
   std::vector<LatticeSphere> latticeSpheres() const;
 
+  // Checkpoint (Simulation): the last mapping's owners, the previous step's loads (averaging) and
+  // the mass bookkeeping, as doubles; importState() needs the fluid and DEM state restored first.
+  std::vector<double> exportState() const;
+  void importState(const std::vector<double>& state);
+
  private:
   Eigen::Vector3d lubricationOn(std::size_t i) const;
   double viscosityNear(const Eigen::Vector3d& x_m) const;

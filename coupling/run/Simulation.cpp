@@ -188,10 +188,10 @@ void Simulation::writeCheckpoint() {
   d.seriesRows = std::int64_t(series_.rows());
   d.sceneToml = scene_.resolvedToml;
   d.fluid = fluid_->saveState();
-  if (coupling_) {
+  if (stones_) {
     d.world = stones_->world().exportState();
     d.coupling = {stones_->bedTopCentre_m()};
-    const auto c = coupling_->exportState();
+    const auto c = coupling_ ? coupling_->exportState() : resolved_->exportState();
     d.coupling.insert(d.coupling.end(), c.begin(), c.end());
   }
   coupling::writeCheckpoint(options_.out / "checkpoint.h5", d);
@@ -200,10 +200,12 @@ void Simulation::writeCheckpoint() {
 
 void Simulation::restartFromCheckpoint(const CheckpointData& d) {
   fluid_->loadState(d.fluid, d.steps);
-  if (coupling_) {
+  if (stones_) {
     if (d.coupling.empty()) throw OutputError((options_.out / "checkpoint.h5").string() + ": no coupling state");
     stones_->setBedTopCentre(d.coupling[0]);
-    coupling_->importState(std::vector<double>(d.coupling.begin() + 1, d.coupling.end()));
+    const std::vector<double> state(d.coupling.begin() + 1, d.coupling.end());
+    if (coupling_) coupling_->importState(state);
+    else resolved_->importState(state);
   }
   series_.load(options_.out / "series.csv", std::size_t(d.seriesRows));
   pvd_.load();

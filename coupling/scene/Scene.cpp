@@ -190,10 +190,6 @@ Scene readScene(CaseReader& r) {
   s.output.vtkEvery_s = r.number("output.vtk_every_s", nonNegative(1e6), 0.0);
   s.output.seriesEvery_s = r.number("output.series_every_s", nonNegative(1e6), 0.0);
   s.output.checkpointEvery_s = r.number("checkpoint.every_s", nonNegative(1e6), 0.0);
-  if (s.stones.enabled && s.coupling.resolved && s.output.checkpointEvery_s > 0.0)
-    throw CaseError(r.source() + ": checkpoint.every_s = " + std::to_string(s.output.checkpointEvery_s) +
-                    " with coupling.route = \"resolved\": the resolved route's mapping state is not checkpointed yet "
-                    "(allowed: 0)");
   s.output.healthEvery = r.integer("run.health_check_every_steps", 1, 1000000, 50);
   r.finish();
   s.resolvedToml = r.resolved();

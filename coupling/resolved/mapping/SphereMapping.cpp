@@ -4,6 +4,8 @@
 
 #include <algorithm>
 #include <cmath>
+#include <stdexcept>
+#include <string>
 
 namespace ballast::coupling {
 
@@ -19,6 +21,15 @@ double linkFraction(const Eigen::Vector3d& p, const Eigen::Vector3d& c, const Ei
 }  // namespace
 
 SphereMapping::SphereMapping(const lbm::Fluid& fluid) : owner_(fluid.block().cellCount(), -1) {}
+
+void SphereMapping::restore(lbm::Fluid& fluid, std::vector<std::int32_t> owners) {
+  if (owners.size() != owner_.size())
+    throw std::runtime_error("sphere mapping checkpoint holds " + std::to_string(owners.size()) + " cells, the lattice " +
+                             std::to_string(owner_.size()));
+  owner_ = std::move(owners);
+  for (std::size_t i = 0; i < owner_.size(); ++i)
+    if (owner_[i] >= 0) fluid.setCellType(i, lbm::CellType::Solid);
+}
 
 MappingChange SphereMapping::map(lbm::Fluid& fluid, const std::vector<LatticeSphere>& spheres) {
   const auto& b = fluid.block();

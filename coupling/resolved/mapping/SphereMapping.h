@@ -33,6 +33,10 @@ class SphereMapping {
   const std::vector<SphereLink>& links() const { return links_; }
   // Owning sphere of a cell, or -1.
   int owner(std::size_t cell) const { return owner_[cell]; }
+  // Checkpoint: the owners of the last mapping; restore() also marks their cells Solid again (a
+  // fluid rebuilt from its geometry has none), so the next map() sees the same covered cells.
+  const std::vector<std::int32_t>& owners() const { return owner_; }
+  void restore(lbm::Fluid& fluid, std::vector<std::int32_t> owners);
 
  private:
   std::vector<std::int32_t> owner_;

@@ -29,24 +29,37 @@ std::string errorOf(const std::vector<std::string>& overrides) {
 }  // namespace
 
 namespace {
-void expectRestartBitForBit(const std::string& name, std::vector<std::string> overrides) {
+struct RestartCase {
+  std::string caseFile = "tests/coupling/run/tiny_stone_pipe.toml";
+  std::string split = "run.end_time_s=0.2", end = "run.end_time_s=0.4";
+  std::size_t stones = 2;
+};
+
+void expectRestartBitForBit(const std::string& name, std::vector<std::string> overrides, const RestartCase& c = {}) {
   const fs::path base = fs::path(::testing::TempDir()) / name;
   fs::remove_all(base);
   RunOptions whole{base / "whole", true, false};
-  Simulation uninterrupted(stonePipe(overrides), whole);
+  auto all = overrides;
+  all.push_back(c.end);
+  Simulation uninterrupted(test::sceneFrom(c.caseFile, all), whole);
   ASSERT_EQ(uninterrupted.run().exitCode, 0);
   ASSERT_NE(uninterrupted.stones(), nullptr);
-  ASSERT_EQ(uninterrupted.stones()->world().particles().size(), 2u);
+  ASSERT_EQ(uninterrupted.stones()->world().particles().size(), c.stones);
 
   RunOptions part{base / "part", true, false};
+  std::vector<ballast::lbm::CellType> flagsAtCheckpoint;
   {
     auto firstPart = overrides;
-    firstPart.push_back("run.end_time_s=0.2");
-    Simulation first(stonePipe(firstPart), part);
+    firstPart.push_back(c.split);
+    Simulation first(test::sceneFrom(c.caseFile, firstPart), part);
     ASSERT_EQ(first.run().exitCode, 0);
+    flagsAtCheckpoint = first.fluid().flags().type;
   }
   part.restart = true;
-  Simulation resumed(restartScene(part.out, {"run.end_time_s=0.4"}), part);
+  Simulation resumed(restartScene(part.out, {c.end}), part);
+  // Before its first step the restarted fluid has the cell types the run had at the checkpoint
+  // (the resolved route's Solid cells come from the checkpointed mapping, not from the geometry).
+  EXPECT_TRUE(flagsAtCheckpoint == resumed.fluid().flags().type);
   ASSERT_EQ(resumed.run().exitCode, 0);
 
   const auto a = uninterrupted.fluid().saveState(), b = resumed.fluid().saveState();
@@ -63,7 +76,9 @@ void expectRestartBitForBit(const std::string& name, std::vector<std::string> ov
   }
   EXPECT_EQ(slurp(whole.out / "series.csv"), slurp(part.out / "series.csv"));
   // The stones moved: the test is not about a bed at rest.
-  EXPECT_GT(std::abs(P.velocity[0].z()) + std::abs(P.velocity[1].z()), 1e-3);
+  double speed = 0.0;
+  for (std::size_t i = 0; i < P.size(); ++i) speed += std::abs(P.velocity[i].z());
+  EXPECT_GT(speed, 1e-3);
 }
 }  // namespace
 
@@ -72,6 +87,21 @@ TEST(StoneScene, RestartContinuesBitForBit) { expectRestartBitForBit("stone_rest
 // With k-epsilon the checkpoint carries k, eps and nu_t as well (the wall slip follows from them).
 TEST(StoneScene, RestartWithKEpsilonContinuesBitForBit) {
   expectRestartBitForBit("stone_restart_rans", {"les.enabled=false", "rans.model=\"k_epsilon\""});
+}
+
+// The resolved route's checkpoint carries the sphere mapping (owners of the covered cells, marked
+// Solid again on restart), the previous step's loads and the mass bookkeeping: a 20 mm stone at
+// 8 cells per diameter lifted by a fast ramp in a small viscous pipe continues bit for bit.
+TEST(StoneScene, ResolvedRouteRestartContinuesBitForBit) {
+  RestartCase c;
+  c.caseFile = "cases/crosscheck/single_20mm_viscous_resolved.toml";
+  c.split = "run.end_time_s=0.1";
+  c.end = "run.end_time_s=0.2";
+  c.stones = 1;
+  expectRestartBitForBit("stone_restart_resolved",
+                         {"lattice.dt_s=2e-4", "domain.pipe_diameter_m=0.05", "domain.height_m=0.1", "inlet.ramp_start_s=0",
+                          "inlet.ramp_rate_m_s2=1.5", "output.vtk_every_s=0", "checkpoint.every_s=0.1"},
+                         c);
 }
 
 TEST(StoneScene, RefusesTwoTurbulenceClosures) {
