@@ -18,7 +18,8 @@ SettlingBoxResult settleInTenCateBox(const SettlingBoxCase& c) {
   const double dt = c.latticeVelocity * dx / c.fluid.uMax();
   const std::array<int, 3> n{int(std::lround(0.100 / dx)), int(std::lround(0.100 / dx)), int(std::lround(0.160 / dx))};
   lbm::FluidModel m;
-  m.collision = lbm::CollisionKind::TRT;
+  m.collision = c.collision;
+  m.precision = c.precision;
   m.nu = c.fluid.mu_Pa_s / c.fluid.rho_kg_m3 * dt / (dx * dx);
   lbm::Box box(n, {false, false, false});  // closed: six no-slip walls at the faces
   auto fluid = lbm::makeFluid(m, box, lbm::Block(n));

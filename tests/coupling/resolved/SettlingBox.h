@@ -10,6 +10,7 @@
 #include <vector>
 
 #include "coupling/resolved/momentum_exchange/MomentumExchange.h"
+#include "lbm/Fluid.h"
 
 namespace ballast::coupling::test {
 
@@ -34,6 +35,8 @@ struct SettlingBoxCase {
   double cellsPerDiameter = 8.0;
   double latticeVelocity = 0.04;   // lattice speed of the expected u_max (Ma 0.07): sets dt
   SphereBoundary boundary = SphereBoundary::Bouzidi;
+  lbm::CollisionKind collision = lbm::CollisionKind::TRT;
+  lbm::Precision precision = lbm::Precision::Double;
   bool averageTwoSteps = true;     // rho_s / rho_f = 1.16: the light-stone damping of the coupling
   double maxTime_s = 3.0;          // stops earlier once the sphere is within one diameter of the bottom
   // Approach tests: run on until the sphere(s) rest on the bottom (a DEM wall with the paper's

@@ -17,12 +17,14 @@ using namespace ballast::coupling::test;
 int main(int argc, char** argv) {
   CLI::App app{"closed-box settling vs ten Cate et al. (2002)"};
   std::vector<double> cells{8, 12, 16, 24};
-  std::string fluidName = "E2", boundary = "bouzidi", out = "settling_box";
+  std::string fluidName = "E2", boundary = "bouzidi", collision = "trt", precision = "double", out = "settling_box";
   bool noAverage = false, untilRest = false, two = false;
   double maxTime = 0.0;
   app.add_option("--cells", cells, "cells per diameter")->delimiter(',');
   app.add_option("--fluid", fluidName, "ten Cate fluid E1..E4")->check(CLI::IsMember({"E1", "E2", "E3", "E4"}));
   app.add_option("--boundary", boundary, "sphere boundary")->check(CLI::IsMember({"bouzidi", "simple"}));
+  app.add_option("--collision", collision, "collision operator")->check(CLI::IsMember({"bgk", "trt", "regularized"}));
+  app.add_option("--precision", precision, "population storage")->check(CLI::IsMember({"double", "single"}));
   app.add_flag("--no-average", noAverage, "hold the last step's load instead of the mean of two");
   app.add_option("--out", out, "output folder");
   app.add_flag("--until-rest", untilRest, "run on until the sphere rests on the bottom wall");
@@ -31,7 +33,7 @@ int main(int argc, char** argv) {
   CLI11_PARSE(app, argc, argv);
   std::filesystem::create_directories(out);
   std::ostringstream table;
-  table << "fluid,cells_per_diameter,u_max_m_s,reference_m_s,error,t_at_max_s,tau,dt_s,cells,steps,finite,wall_s\n";
+  table << "fluid,boundary,collision,precision,cells_per_diameter,u_max_m_s,reference_m_s,error,t_at_max_s,tau,dt_s,cells,steps,finite,wall_s\n";
   for (double n : cells) {
     SettlingBoxCase c;
     for (const auto& f : tenCateFluids())
@@ -39,6 +41,9 @@ int main(int argc, char** argv) {
     c.cellsPerDiameter = n;
     c.boundary = boundary == "simple" ? SphereBoundary::Simple : SphereBoundary::Bouzidi;
     c.averageTwoSteps = !noAverage;
+    c.precision = precision == "single" ? ballast::lbm::Precision::Single : ballast::lbm::Precision::Double;
+    c.collision = collision == "bgk" ? ballast::lbm::CollisionKind::BGK
+                  : collision == "trt" ? ballast::lbm::CollisionKind::TRT : ballast::lbm::CollisionKind::Regularized;
     c.untilRest = untilRest;
     c.secondSphere = two;
     if (maxTime > 0) c.maxTime_s = maxTime;
@@ -48,7 +53,7 @@ int main(int argc, char** argv) {
                 r.cells[2], r.steps, r.wallSeconds);
     std::fflush(stdout);
     table.precision(8);
-    table << fluidName << ',' << n << ',' << r.uMax_m_s << ',' << r.reference_m_s << ',' << r.error << ',' << r.tAtMax_s << ','
+    table << fluidName << ',' << boundary << ',' << collision << ',' << precision << ',' << n << ',' << r.uMax_m_s << ',' << r.reference_m_s << ',' << r.error << ',' << r.tAtMax_s << ','
           << r.tau << ',' << r.dt_s << ',' << double(r.cells[0]) * r.cells[1] * r.cells[2] << ',' << r.steps << ','
           << (r.finite ? 1 : 0) << ',' << r.wallSeconds << '\n';
     std::ostringstream series;
