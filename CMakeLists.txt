@@ -10,17 +10,24 @@ endif()
 
 option(BALLAST_NATIVE "Compile for the host CPU (-march=native)" ON)
 option(BALLAST_SANITIZE "Build with AddressSanitizer + UndefinedBehaviorSanitizer" OFF)
+option(BALLAST_TSAN "Build with ThreadSanitizer (clang + libomp + Archer: tools/tsan.sh)" OFF)
 option(BALLAST_TESTS "Build the test suite" ON)
 option(BALLAST_BENCH "Build the benchmarks" ON)
 
 add_compile_options(-Wall -Wextra -Wpedantic)
-if(BALLAST_NATIVE AND NOT BALLAST_SANITIZE)
+if(BALLAST_NATIVE AND NOT BALLAST_SANITIZE AND NOT BALLAST_TSAN)
   add_compile_options(-march=native)
 endif()
 if(BALLAST_SANITIZE)
   # -O1: the fully inlined kernels take minutes per file to instrument at -O2.
   add_compile_options(-O1 -fsanitize=address,undefined -fno-omit-frame-pointer -fno-sanitize-recover=all)
   add_link_options(-fsanitize=address,undefined)
+endif()
+if(BALLAST_TSAN)
+  # The OpenMP runtime must be LLVM's libomp with its Archer tool so that TSan sees the runtime's
+  # barriers and locks; GCC's libgomp is not instrumented and reports false races.
+  add_compile_options(-O1 -g -fsanitize=thread -fno-omit-frame-pointer)
+  add_link_options(-fsanitize=thread)
 endif()
 
 # --- dependencies: Debian 12 packages and their CMake config files (README explains each) ---

@@ -67,6 +67,16 @@ def stone_points():
             yield (f"bed_cv{cv:g}_{op}", {"kind": "dense bed", "route": "unresolved", "collision": op, "cv_percent": cv},
                    group, [f"stones.total_mass_kg={mass:.4f}", f"lattice.collision={op}",
                            "lattice.stability_limit=warn", "output.vtk_every_s=0", "checkpoint.every_s=0"], STEPS)
+    # The same 24 % bed under a staircase eight times faster (0.75 s per 0.05 m/s), so that within
+    # the 20 000 steps the inlet reaches 1.0 m/s and the bed is lifted and carried, not only seeped
+    # through (at 3 s per step it ends at 0.25 m/s, below the group's onset).
+    mass = 0.24 * section_m3 * 2650.0
+    yield ("bed_cv24_regularized_lifted", {"kind": "dense bed, lifted", "route": "unresolved", "collision": "regularized",
+                                           "cv_percent": 24.0}, group,
+           # dt of the slow-staircase beds (Ma 0.1 at their 1.1 m/s), so 20 000 steps reach 1.0 m/s
+           [f"stones.total_mass_kg={mass:.4f}", "inlet.step_period_s=0.75", "lattice.dt_s=0.000787296",
+            "lattice.stability_limit=warn",
+            "output.vtk_every_s=0", "checkpoint.every_s=0"], STEPS)
     single = ROOT / "cases" / "default.toml"
     resolved = ROOT / "cases" / "crosscheck" / "single_20mm_viscous_resolved.toml"
     # Density ratios: the ends of the paper's range on both routes and the middle on the cheap
@@ -122,7 +132,8 @@ def main_stones(work, jobs):
         for n, _, case, o, steps in stone_points():
             out = work / "stones" / n
             if not (out / "summary.json").exists():
-                dt = end_steps(case, o) / STEPS  # pin dt: a shorter end time would change a derived dt
+                given = [float(x.split("=", 1)[1]) for x in o if x.startswith("lattice.dt_s=")]
+                dt = given[0] if given else end_steps(case, o) / STEPS  # pin dt: a shorter end would change it
                 dt_fixed = o + [f"lattice.dt_s={dt!r}", f"run.end_time_s={STEPS * dt!r}"]
                 futs.append(pool.submit(run, case, dt_fixed, out))
         for i, f in enumerate(cf.as_completed(futs)):

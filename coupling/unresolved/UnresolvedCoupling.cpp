@@ -300,8 +300,12 @@ void UnresolvedCoupling::subcycle() {
   }
 }
 
+// [anchor count, anchors (centre, radius), pending load of each stone]. The anchors are those of
+// the last mapping, which still include a stone removed at the outlet during the step after it: a
+// checkpoint written then has one anchor more than stones, and the restart must keep it so that
+// the next mapping matches the uninterrupted run's (found by run_killed_at_random_moments).
 std::vector<double> UnresolvedCoupling::exportState() const {
-  std::vector<double> s;
+  std::vector<double> s{double(eps_.anchors().size())};
   for (const LatticeSphere& a : eps_.anchors())
     s.insert(s.end(), {a.centre[0], a.centre[1], a.centre[2], a.radius});
   for (const Eigen::Vector3d& p : pending_) s.insert(s.end(), {p[0], p[1], p[2]});
@@ -310,16 +314,19 @@ std::vector<double> UnresolvedCoupling::exportState() const {
 
 void UnresolvedCoupling::importState(const std::vector<double>& s) {
   const std::size_t n = world_.particles().size();
-  if (s.size() != 7 * n)
+  const std::size_t a = s.empty() ? 0 : std::size_t(s[0]);
+  if (s.empty() || s.size() != 1 + 4 * a + 3 * n)
     throw std::runtime_error("unresolved coupling checkpoint holds " + std::to_string(s.size()) + " values, expected " +
-                             std::to_string(7 * n) + " for " + std::to_string(n) + " stones");
-  std::vector<LatticeSphere> anchors(n);
-  pending_.assign(n, Eigen::Vector3d::Zero());
-  for (std::size_t k = 0; k < n; ++k) {
-    anchors[k].centre = Eigen::Vector3d(s[4 * k], s[4 * k + 1], s[4 * k + 2]);
-    anchors[k].radius = s[4 * k + 3];
-    pending_[k] = Eigen::Vector3d(s[4 * n + 3 * k], s[4 * n + 3 * k + 1], s[4 * n + 3 * k + 2]);
+                             std::to_string(1 + 4 * a + 3 * n) + " for " + std::to_string(a) + " anchors and " +
+                             std::to_string(n) + " stones");
+  std::vector<LatticeSphere> anchors(a);
+  for (std::size_t k = 0; k < a; ++k) {
+    anchors[k].centre = Eigen::Vector3d(s[1 + 4 * k], s[2 + 4 * k], s[3 + 4 * k]);
+    anchors[k].radius = s[4 + 4 * k];
   }
+  pending_.assign(n, Eigen::Vector3d::Zero());
+  const double* p = s.data() + 1 + 4 * a;
+  for (std::size_t k = 0; k < n; ++k) pending_[k] = Eigen::Vector3d(p[3 * k], p[3 * k + 1], p[3 * k + 2]);
   eps_.restore(anchors);
 }
 

@@ -59,6 +59,15 @@ add_test(NAME run_killed_and_restarted
        ${CMAKE_CURRENT_SOURCE_DIR}/run/tiny_stone_pipe.toml ${CMAKE_CURRENT_BINARY_DIR}/killed_run)
 set_tests_properties(run_killed_and_restarted PROPERTIES LABELS validation TIMEOUT 300)
 
+# SIGKILL at five spread-out moments, with output and checkpoints every step so that kills land
+# during writes: every file left is whole, every restart matches the uninterrupted series.csv
+# (it found a checkpoint written just after a stone left the pipe that could not restart).
+add_test(NAME run_killed_at_random_moments
+  COMMAND ${CMAKE_COMMAND} -E env OMP_NUM_THREADS=2
+    sh ${CMAKE_CURRENT_SOURCE_DIR}/run/kill_at_random.sh $<TARGET_FILE:ballast>
+       ${CMAKE_CURRENT_SOURCE_DIR}/run/tiny_stone_pipe.toml ${CMAKE_CURRENT_BINARY_DIR}/killed_at_random)
+set_tests_properties(run_killed_at_random_moments PROPERTIES LABELS validation TIMEOUT 600)
+
 # A full disk (file-size limit): exit code 4, no half files, the last checkpoint restarts.
 add_test(NAME run_disk_full
   COMMAND ${CMAKE_COMMAND} -E env OMP_NUM_THREADS=2
