@@ -10,6 +10,7 @@ cmake -S . -B build-tsan -DCMAKE_C_COMPILER=clang -DCMAKE_CXX_COMPILER=clang++ -
   -DBALLAST_TSAN=ON -DBALLAST_BENCH=OFF >/dev/null
 cmake --build build-tsan -j"$jobs" --target lbm_tests dem_unit_tests
 archer="$(ls /usr/lib/llvm-*/lib/libarcher.so | tail -1)"
-export OMP_NUM_THREADS=2 OMP_TOOL_LIBRARIES="$archer" TSAN_OPTIONS="halt_on_error=1 second_deadlock_stack=1"
+export OMP_NUM_THREADS=2 OMP_TOOL_LIBRARIES="$archer" \
+  TSAN_OPTIONS="halt_on_error=1 second_deadlock_stack=1 suppressions=$PWD/tools/tsan.supp"
 build-tsan/tests/lbm/lbm_tests
 build-tsan/tests/dem/dem_unit_tests

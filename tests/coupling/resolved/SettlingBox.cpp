@@ -2,8 +2,6 @@
 
 #include <chrono>
 #include <cmath>
-#include <cstdio>
-#include <cstdlib>
 
 #include "coupling/resolved/ResolvedCoupling.h"
 #include "dem/World.h"
@@ -13,7 +11,7 @@ namespace ballast::coupling::test {
 
 SettlingBoxResult settleInTenCateBox(const SettlingBoxCase& c) {
   const auto t0 = std::chrono::steady_clock::now();
-  const double d = 0.015, rhoS = 1120.0, g = 9.81, startGap = 0.120;
+  const double d = 0.015, rhoS = 1120.0, startGap = 0.120;
   const double dx = d / c.cellsPerDiameter;
   const double dt = c.latticeVelocity * dx / c.fluid.uMax();
   const std::array<int, 3> n{int(std::lround(0.100 / dx)), int(std::lround(0.100 / dx)), int(std::lround(0.160 / dx))};
@@ -80,11 +78,6 @@ SettlingBoxResult settleInTenCateBox(const SettlingBoxCase& c) {
     }
     fastest = std::max(fastest, r.finalSpeed_m_s);
     if (P.position.size() > 1) r.minPairGap_m = std::min(r.minPairGap_m, (P.position[1] - P.position[0]).norm() - d);
-    if (std::getenv("SETTLING_TRACE") && step % 100 == 0)
-      for (std::size_t i = 0; i < P.position.size(); ++i)
-        std::printf("trace t %.3f sphere %zu z %.5f v (%.4f %.4f %.4f) F (%.3e %.3e %.3e)\n", t, i, P.position[i].z(),
-                    P.velocity[i].x(), P.velocity[i].y(), P.velocity[i].z(), coupling.externalForce()[i].x(),
-                    coupling.externalForce()[i].y(), coupling.externalForce()[i].z());
     if (!c.untilRest && gap < d) break;  // the bottom wall starts to brake the sphere (ten Cate Fig. 5)
   }
   // Hertz overlap of an undamped head-on impact at the fastest speed seen (Johnson 1985, Sec. 11.4):
