@@ -1,5 +1,6 @@
 #include "coupling/output/SeriesTable.h"
 
+#include <algorithm>
 #include <cstdio>
 #include <fstream>
 #include <sstream>
@@ -46,6 +47,15 @@ void SeriesTable::load(const std::filesystem::path& path, std::size_t rows) {
   if (rows_.size() != rows)
     throw OutputError(path.string() + " has " + std::to_string(rows_.size()) + " rows, the checkpoint expects " +
                       std::to_string(rows));
+}
+
+std::vector<double> SeriesTable::column(const std::string& name) const {
+  const auto it = std::find(columns_.begin(), columns_.end(), name);
+  std::vector<double> v;
+  if (it == columns_.end()) return v;
+  const std::size_t k = std::size_t(it - columns_.begin());
+  for (const auto& r : rows_) v.push_back(r[k]);
+  return v;
 }
 
 }  // namespace ballast::coupling

@@ -17,6 +17,8 @@ class SeriesTable {
   std::size_t rows() const { return rows_.size(); }
   const std::vector<std::string>& columns() const { return columns_; }
   const std::vector<double>& row(std::size_t k) const { return rows_[k]; }
+  // Every row's value of the named column; empty when there is no such column.
+  std::vector<double> column(const std::string& name) const;
 
  private:
   std::vector<std::string> columns_;

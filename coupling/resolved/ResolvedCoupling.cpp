@@ -121,7 +121,7 @@ void ResolvedCoupling::step() {
   const bool average = p_.averageTwoSteps && previousLoad_.size() == load_.size();
   hydroForce_.assign(P.size(), Eigen::Vector3d::Zero());
   totalForce_.assign(P.size(), Eigen::Vector3d::Zero());
-  torque_.assign(P.size(), Eigen::Vector3d::Zero());
+  std::vector<Eigen::Vector3d> torque(P.size());
   for (std::size_t i = 0; i < P.size(); ++i) {
     HydroLoad h = load_[i];
     if (average) h.force = 0.5 * (h.force + previousLoad_[i].force), h.torque = 0.5 * (h.torque + previousLoad_[i].torque);
@@ -129,7 +129,7 @@ void ResolvedCoupling::step() {
     const double V = 4.0 / 3.0 * M_PI * std::pow(P.radius[i], 3);
     const Eigen::Vector3d buoyancy = -p_.fluidDensity_kg_m3 * V * p_.gravity_m_s2;  // F_b = -rho_f V g
     totalForce_[i] = hydroForce_[i] + buoyancy;
-    torque_[i] = h.torque * torqueScale;
+    torque[i] = h.torque * torqueScale;
   }
   previousLoad_ = load_;
   // The lubrication force is re-evaluated in every DEM sub-step from the current gap and
@@ -138,7 +138,7 @@ void ResolvedCoupling::step() {
   // step it overshoots and pumps energy into a stone resting on a wall.
   for (int s = 0; s < subcycles_; ++s) {
     for (std::size_t i = 0; i < P.size(); ++i)
-      world_.setExternalForce(i, totalForce_[i] + (p_.lubrication ? lubricationOn(i) : Eigen::Vector3d::Zero()), torque_[i]);
+      world_.setExternalForce(i, totalForce_[i] + (p_.lubrication ? lubricationOn(i) : Eigen::Vector3d::Zero()), torque[i]);
     world_.step(p_.dt_s / subcycles_);
   }
 }

@@ -73,7 +73,7 @@ class ResolvedCoupling {
   SphereMapping mapping_;
   std::vector<LatticeSphere> spheres_;
   std::vector<HydroLoad> load_, previousLoad_;
-  std::vector<Eigen::Vector3d> hydroForce_, totalForce_, torque_;
+  std::vector<Eigen::Vector3d> hydroForce_, totalForce_;
   MappingMassReport mass_;
   int subcycles_ = 1;
   bool mapped_ = false;

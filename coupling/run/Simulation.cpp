@@ -324,22 +324,15 @@ void Simulation::writeSummary(const RunResult& r) {
 // The pick-up events of the series so far (coupling/analysis/PickUp.h); null where not reached.
 nlohmann::json Simulation::pickUpJson() const {
   StoneSeries s;
-  const auto& cols = series_.columns();
-  auto column = [&](const std::string& name) {
-    const auto at = std::size_t(std::find(cols.begin(), cols.end(), name) - cols.begin());
-    std::vector<double> v;
-    for (std::size_t r = 0; r < series_.rows(); ++r) v.push_back(series_.row(r)[at]);
-    return v;
-  };
-  s.time_s = column("time_s");
-  s.inlet_m_s = column("inlet_velocity_m_s");
-  s.residualMassFraction = column("residual_mass_fraction");
-  s.meanVz_m_s = column("stone_velocity_z_mean_m_s");
-  s.lifted = column("stones_lifted");
+  s.time_s = series_.column("time_s");
+  s.inlet_m_s = series_.column("inlet_velocity_m_s");
+  s.residualMassFraction = series_.column("residual_mass_fraction");
+  s.meanVz_m_s = series_.column("stone_velocity_z_mean_m_s");
+  s.lifted = series_.column("stones_lifted");
   const PickUp p = detectPickUp(s);
   nlohmann::json stages = nlohmann::json::array();
   if (scene_.inlet.kind == lbm::InletLaw::Kind::Staircase)
-    for (const StageRange& r : classifyStages(s, column("stones_in_pipe")))
+    for (const StageRange& r : classifyStages(s, series_.column("stones_in_pipe")))
       stages.push_back({{"stage", r.stage}, {"from_inlet_m_s", r.fromInlet_m_s}, {"to_inlet_m_s", r.toInlet_m_s}});
   auto event = [](const std::optional<PickUpEvent>& e) {
     return e ? nlohmann::json{{"time_s", e->time_s}, {"inlet_velocity_m_s", e->inlet_m_s}} : nlohmann::json(nullptr);

@@ -5,17 +5,17 @@ namespace ballast::coupling {
 // Numbers from docs/stability.md (cases/stability/map.py fluid, 2026-12-16). With LES every
 // operator ran down to the smallest tau_floor - 1/2 of the map (3.7e-6) and failed only on the
 // Mach number (BGK above 0.2, TRT above 0.1, regularized above 0.3, at every tau); the envelope
-// is the smallest tau that ran and the largest Mach that ran. Without an eddy viscosity no point of the map ran (all blew
-// up within 300-7000 steps, tau_floor - 1/2 up to 4.2e-4): the limits stay those of the laminar
-// validation tests, well above the failures.
+// is the smallest tau that ran and the largest Mach that ran. Without an eddy viscosity no point
+// of the map ran (all blew up within 300-7000 steps, tau_floor - 1/2 up to 4.2e-4): the limits
+// stay those of the laminar validation tests, well above the failures.
 StabilityEnvelope stabilityEnvelope(lbm::CollisionKind op, bool eddyViscosity) {
   switch (op) {
-    case lbm::CollisionKind::BGK: return eddyViscosity ? StabilityEnvelope{0.5000037, 0.2} : StabilityEnvelope{0.51, 0.3, false};
-    case lbm::CollisionKind::TRT: return eddyViscosity ? StabilityEnvelope{0.5000037, 0.1} : StabilityEnvelope{0.505, 0.3, false};
+    case lbm::CollisionKind::BGK: return eddyViscosity ? StabilityEnvelope{0.5000037, 0.2} : StabilityEnvelope{0.51, 0.3};
+    case lbm::CollisionKind::TRT: return eddyViscosity ? StabilityEnvelope{0.5000037, 0.1} : StabilityEnvelope{0.505, 0.3};
     case lbm::CollisionKind::Regularized:
-      return eddyViscosity ? StabilityEnvelope{0.5000037, 0.3} : StabilityEnvelope{0.501, 0.3, false};
+      return eddyViscosity ? StabilityEnvelope{0.5000037, 0.3} : StabilityEnvelope{0.501, 0.3};
   }
-  return {0.51, 0.3, false};
+  return {0.51, 0.3};
 }
 
 }  // namespace ballast::coupling

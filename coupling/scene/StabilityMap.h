@@ -9,8 +9,8 @@ namespace ballast::coupling {
 
 struct StabilityEnvelope {
   double tauMin = 0.5;   // smallest tau at the viscosity floor trusted (refused below)
-  double machMax = 0.3;  // largest Mach number that ran (warned above)
-  bool mapped = true;    // false: no point of the map ran (the limits are the validation tests')
+  double machMax = 0.3;  // largest Mach number that ran (warned above); without an eddy viscosity,
+                         // where no point of the map ran, lattice.max_mach's default
 };
 
 // With an eddy viscosity (LES; RANS uses the same numbers but was not mapped) or without.

@@ -13,7 +13,6 @@
 // the hour-long form and its result are in docs/stability.md.
 #include <CLI/CLI.hpp>
 
-#include <algorithm>
 #include <chrono>
 #include <cmath>
 #include <cstdio>
@@ -38,20 +37,10 @@ double residentMiB() {
   return double(resident) * double(sysconf(_SC_PAGESIZE)) / 1048576.0;
 }
 
-std::vector<double> column(const SeriesTable& t, const std::string& name) {
-  std::vector<double> v;
-  const auto& c = t.columns();
-  const auto it = std::find(c.begin(), c.end(), name);
-  if (it == c.end()) return v;
-  const std::size_t k = std::size_t(it - c.begin());
-  for (std::size_t r = 0; r < t.rows(); ++r) v.push_back(t.row(r)[k]);
-  return v;
-}
-
 // m(t_end) - m(t_0) - trapezoid integral of (in - out) over the series, relative to m(t_0).
 double massBalance(const SeriesTable& t) {
-  const auto m = column(t, "fluid_mass_kg"), in = column(t, "mass_flux_in_kg_s"), out = column(t, "mass_flux_out_kg_s"),
-             time = column(t, "time_s");
+  const auto m = t.column("fluid_mass_kg"), in = t.column("mass_flux_in_kg_s"), out = t.column("mass_flux_out_kg_s"),
+             time = t.column("time_s");
   if (m.size() < 2 || in.size() != m.size()) return std::nan("");
   double net = 0.0;
   for (std::size_t r = 1; r < m.size(); ++r)
@@ -97,7 +86,7 @@ int main(int argc, char** argv) {
       ++failures;
     }
     steps += sim.fluid().steps();
-    const auto mass = column(sim.series(), "fluid_mass_kg");
+    const auto mass = sim.series().column("fluid_mass_kg");
     if (rep == 0) firstMass = mass;
     const bool same = mass.size() == firstMass.size() &&
                       std::memcmp(mass.data(), firstMass.data(), mass.size() * sizeof(double)) == 0;
