@@ -13,6 +13,9 @@ option(BALLAST_SANITIZE "Build with AddressSanitizer + UndefinedBehaviorSanitize
 option(BALLAST_TSAN "Build with ThreadSanitizer (clang + libomp + Archer: tools/tsan.sh)" OFF)
 option(BALLAST_TESTS "Build the test suite" ON)
 option(BALLAST_BENCH "Build the benchmarks" ON)
+# The MPI domain decomposition (lbm/parallel/, its tests and halo benchmark) is built where
+# Debian's OpenMPI is installed; the ballast executable itself never links MPI.
+set(BALLAST_MPI AUTO CACHE STRING "Build the MPI decomposition: AUTO (where found), ON or OFF")
 
 add_compile_options(-Wall -Wextra -Wpedantic)
 if(BALLAST_NATIVE AND NOT BALLAST_SANITIZE AND NOT BALLAST_TSAN)
@@ -37,6 +40,12 @@ find_package(HDF5 REQUIRED COMPONENTS C)
 find_package(tomlplusplus CONFIG REQUIRED)
 find_package(CLI11 CONFIG REQUIRED)
 find_package(nlohmann_json CONFIG REQUIRED)
+if(BALLAST_MPI STREQUAL "ON")
+  find_package(MPI REQUIRED COMPONENTS CXX)
+elseif(BALLAST_MPI STREQUAL "AUTO")
+  find_package(MPI COMPONENTS CXX)
+  set(BALLAST_MPI ${MPI_CXX_FOUND})
+endif()
 # Debian 12's libvtk9-dev conflicts with python3-paraview (pvpython); paraview-dev ships the
 # VTK 9 that ParaView itself reads with, with its CMake config, so we build against that one.
 find_package(VTK 9 CONFIG REQUIRED COMPONENTS IOXML CommonDataModel CommonCore

@@ -7,6 +7,7 @@
 #include <chrono>
 #include <cstdlib>
 #include <sys/wait.h>
+#include <unistd.h>
 #include <cstdio>
 #include <filesystem>
 #include <iostream>
@@ -18,24 +19,45 @@
 #include "coupling/scene/CaseReader.h"
 #include "coupling/scene/Derived.h"
 #include "coupling/scene/Scene.h"
-#include "lbm/geometry/Box.h"
+#include "lbm/io/FluidVtk.h"
 
 using namespace ballast;
 namespace fs = std::filesystem;
 
 namespace {
 
-// Measured speed of this model on this machine: a 32^3 periodic box, a few steps.
-double probeMlups(const lbm::FluidModel& model) {
-  lbm::Box box({32, 32, 32}, {true, true, true});
-  auto fluid = lbm::makeFluid(model, box, lbm::Block({32, 32, 32}));
-  fluid->initialize([](std::array<int, 3>, double& rho, std::array<double, 3>& u) { rho = 1.0; u = {0.01, 0, 0}; });
-  fluid->step();
-  const auto t0 = std::chrono::steady_clock::now();
-  const int steps = 10;
-  for (int s = 0; s < steps; ++s) fluid->step();
-  const double sec = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
-  return 32.0 * 32 * 32 * steps / sec / 1e6;
+// Run-time estimate: the scene itself, run here for its first steps (boundaries, stones,
+// coupling, series and output included) in a scratch folder, the time per step scaled to the
+// whole run plus the set-up. A first probe of 20 steps sizes a second one of about 3 s.
+struct RunTimeEstimate {
+  double setupSeconds = 0.0, stepSeconds = 0.0, totalSeconds = 0.0;
+  std::int64_t probeSteps = 0;
+  std::size_t fluidCells = 0;
+};
+
+RunTimeEstimate estimateRunTime(const coupling::Scene& s, const coupling::Derived& d) {
+  const fs::path scratch = fs::temp_directory_path() / ("ballast-check-" + std::to_string(::getpid()));
+  auto probe = [&](std::int64_t steps, RunTimeEstimate& e) {
+    coupling::Scene p = s;
+    p.endTime_s = double(steps) * d.units.dt;
+    const auto t0 = std::chrono::steady_clock::now();
+    coupling::Simulation sim(p, {scratch, /*quiet=*/true, /*restart=*/false});
+    const auto t1 = std::chrono::steady_clock::now();
+    sim.run();
+    const auto t2 = std::chrono::steady_clock::now();
+    e.setupSeconds = std::chrono::duration<double>(t1 - t0).count();
+    e.stepSeconds = std::chrono::duration<double>(t2 - t1).count() / double(steps);
+    e.probeSteps = steps;
+    e.fluidCells = lbm::fluidStatistics(sim.fluid()).fluidCells;
+  };
+  RunTimeEstimate e;
+  const std::int64_t first = std::min<std::int64_t>(20, d.steps);
+  probe(first, e);
+  const auto second = std::min<std::int64_t>(d.steps, std::max<std::int64_t>(first, std::int64_t(3.0 / e.stepSeconds)));
+  if (second > first) probe(second, e);
+  fs::remove_all(scratch);
+  e.totalSeconds = e.setupSeconds + e.stepSeconds * double(d.steps);
+  return e;
 }
 
 int check(const coupling::Scene& s) {
@@ -71,11 +93,11 @@ int check(const coupling::Scene& s) {
               d.tauLimit, d.machLimit, d.model.les || d.model.rans.model != lbm::RansModel::None ? " with an eddy viscosity" : "",
               d.tauMin, (d.tauMin - 0.5) / (d.tauLimit - 0.5), d.mach, d.machLimit / d.mach);
   std::printf("memory           %.1f MiB (%.0f B per cell)\n", d.memoryBytes / 1048576.0, d.bytesPerCell);
-  const double mlups = probeMlups(d.model);
-  const double fluidFraction = s.domain.pipe ? 3.14159265 / 4.0 * std::pow(2 * d.pipeRadiusCells, 2) / (double(n[0]) * n[1]) : 1.0;
-  const double updates = double(n[0]) * n[1] * n[2] * fluidFraction * double(d.steps);
-  std::printf("run time         ~%.3g s (%.3g fluid cell updates at %.1f MLUPS measured here on a 32^3 probe)\n",
-              updates / (mlups * 1e6), updates, mlups);
+  const RunTimeEstimate e = estimateRunTime(s, d);
+  std::printf("run time         ~%.3g s (set-up %.3g s + %lld steps x %.3g ms, probed here on the scene's first %lld "
+              "steps; %.1f MLUPS over the fluid cells)\n",
+              e.totalSeconds, e.setupSeconds, (long long)d.steps, e.stepSeconds * 1e3, (long long)e.probeSteps,
+              double(e.fluidCells) / e.stepSeconds / 1e6);
   if (s.stones.enabled) {
     std::printf("stones           %.0f of d = %g m (%.3g cells), rho %g kg/m^3, on a screen at %g m\n", d.stoneCount,
                 s.stones.diameter_m, d.stoneDiameterCells, s.stones.density_kg_m3, s.stones.screenHeight_m);

@@ -1,4 +1,4 @@
-foreach(sub lbm dem coupling)
+foreach(sub lbm dem coupling parallel)
   if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/${sub}/CMakeLists.txt)
     add_subdirectory(${sub})
   endif()

@@ -10,6 +10,7 @@ add_library(ballast_coupling STATIC
   scene/StabilityMap.cpp
   output/AtomicFile.cpp
   output/VtkSeries.cpp
+  output/PieceSummary.cpp
   output/SeriesTable.cpp
   output/Checkpoint.cpp
   run/Simulation.cpp

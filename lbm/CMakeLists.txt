@@ -15,3 +15,10 @@ target_link_libraries(ballast_lbm PUBLIC OpenMP::OpenMP_CXX VTK::CommonDataModel
 # The kernels never read errno: without it, sqrt/pow in the local relaxation can be vectorised.
 set_source_files_properties(instances/FluidD3Q19_double.cpp instances/FluidD3Q19_float.cpp
   instances/FluidD3Q27_double.cpp instances/FluidD3Q27_float.cpp PROPERTIES COMPILE_OPTIONS -fno-math-errno)
+
+# ballast_lbm_mpi: the MPI halo of a Cartesian decomposition (lbm/parallel/MpiPlaneExchange.h).
+# Built only where MPI is found; ballast_lbm itself never needs MPI.
+if(BALLAST_MPI)
+  add_library(ballast_lbm_mpi STATIC parallel/MpiPlaneExchange.cpp)
+  target_link_libraries(ballast_lbm_mpi PUBLIC ballast_lbm MPI::MPI_CXX)
+endif()

@@ -4,15 +4,15 @@
 
 namespace ballast::lbm {
 
-std::unique_ptr<Fluid> makeFluidD3Q19_double(const FluidModel&, const Geometry&, const Block&);
-std::unique_ptr<Fluid> makeFluidD3Q19_float(const FluidModel&, const Geometry&, const Block&);
-std::unique_ptr<Fluid> makeFluidD3Q27_double(const FluidModel&, const Geometry&, const Block&);
-std::unique_ptr<Fluid> makeFluidD3Q27_float(const FluidModel&, const Geometry&, const Block&);
+std::unique_ptr<Fluid> makeFluidD3Q19_double(const FluidModel&, const Geometry&, const Block&, const HaloPtr&);
+std::unique_ptr<Fluid> makeFluidD3Q19_float(const FluidModel&, const Geometry&, const Block&, const HaloPtr&);
+std::unique_ptr<Fluid> makeFluidD3Q27_double(const FluidModel&, const Geometry&, const Block&, const HaloPtr&);
+std::unique_ptr<Fluid> makeFluidD3Q27_float(const FluidModel&, const Geometry&, const Block&, const HaloPtr&);
 
-std::unique_ptr<Fluid> makeFluid(const FluidModel& m, const Geometry& g, const Block& b) {
+std::unique_ptr<Fluid> makeFluid(const FluidModel& m, const Geometry& g, const Block& b, const HaloPtr& h) {
   const bool single = m.precision == Precision::Single;
-  if (m.lattice == LatticeKind::D3Q19) return single ? makeFluidD3Q19_float(m, g, b) : makeFluidD3Q19_double(m, g, b);
-  return single ? makeFluidD3Q27_float(m, g, b) : makeFluidD3Q27_double(m, g, b);
+  if (m.lattice == LatticeKind::D3Q19) return single ? makeFluidD3Q19_float(m, g, b, h) : makeFluidD3Q19_double(m, g, b, h);
+  return single ? makeFluidD3Q27_float(m, g, b, h) : makeFluidD3Q27_double(m, g, b, h);
 }
 
 std::string FluidModel::describe() const {

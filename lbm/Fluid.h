@@ -18,6 +18,7 @@
 #include "lbm/geometry/Geometry.h"
 #include "lbm/grid/Block.h"
 #include "lbm/grid/CellFlags.h"
+#include "lbm/grid/PlaneExchange.h"
 #include "lbm/turbulence/KEpsilonTransport.h"
 
 namespace ballast::lbm {
@@ -138,6 +139,10 @@ class Fluid {
   virtual double bytesPerCellUpdate() const = 0;
 };
 
-std::unique_ptr<Fluid> makeFluid(const FluidModel& model, const Geometry& geometry, const Block& block);
+// `block` is this fluid's part of the geometry's global grid; `halo` fills its ghost layer from the
+// blocks beyond its faces (null: one block, wrapped onto itself on the geometry's periodic axes).
+using HaloPtr = std::shared_ptr<PlaneExchange>;
+std::unique_ptr<Fluid> makeFluid(const FluidModel& model, const Geometry& geometry, const Block& block,
+                                 const HaloPtr& halo = nullptr);
 
 }  // namespace ballast::lbm

@@ -9,10 +9,10 @@
 
 #include "lbm/Fluid.h"
 #include "lbm/boundary/NoSlipWall.h"
-#include "lbm/boundary/Periodic.h"
 #include "lbm/boundary/PressureOutlet.h"
 #include "lbm/boundary/VelocityInlet.h"
 #include "lbm/geometry/Voxelize.h"
+#include "lbm/grid/Halo.h"
 #include "lbm/grid/PdfField.h"
 #include "lbm/kernel/StreamCollide.h"
 
@@ -25,9 +25,10 @@ class FluidImpl final : public Fluid {
   static constexpr bool volumeAveraged = std::is_same_v<Forcing, VolumeAveragedForce>;
   static constexpr bool withRans = Relaxation::TurbulenceModel::observesFlow;
 
-  FluidImpl(const FluidModel& m, const Geometry& g, const Block& b, Kernel kernel)
-      : model_(m), block_(b), periodic_(g.periodic()), flags_(voxelize(b, g)),
-        links_(findBoundaryLinks<L>(b, flags_, g)), src_(b), dst_(b), kernel_(kernel) {
+  FluidImpl(const FluidModel& m, const Geometry& g, const Block& b, std::shared_ptr<PlaneExchange> halo, Kernel kernel)
+      : model_(m), block_(b), halo_(halo ? std::move(halo) : std::make_shared<PeriodicSelf>(g.periodic())),
+        flags_(voxelize(b, g, *halo_)), links_(findBoundaryLinks<L>(b, flags_, g, *halo_)), src_(b), dst_(b),
+        kernel_(kernel) {
     if constexpr (Relaxation::needsState) shear_.assign(b.cellCount(), 0.0);
     if constexpr (volumeAveraged) {
       for (int a = 0; a < 3; ++a) {
@@ -76,7 +77,7 @@ class FluidImpl final : public Fluid {
   }
 
   void step() override {
-    applyPeriodic(block_, periodic_, src_);
+    exchangePopulations(block_, *halo_, src_, haloBuffers_);
     if (rans_)
       applyNoSlipWall(block_, flags_, links_.wall, rans_->wallScheme(model_.wallScheme), src_, rans_->linkWallVelocity());
     else
@@ -86,7 +87,7 @@ class FluidImpl final : public Fluid {
     if (hook_) hook_(*this);
     kernel_(block_, flags_, src_, dst_, shear_.data());
     std::swap(src_, dst_);
-    if constexpr (withRans) rans_->update(flags_, periodic_);
+    if constexpr (withRans) rans_->update(flags_, *halo_);
     ++steps_;
   }
   std::int64_t steps() const override { return steps_; }
@@ -247,7 +248,8 @@ class FluidImpl final : public Fluid {
  private:
   FluidModel model_;
   Block block_;
-  std::array<bool, 3> periodic_;
+  std::shared_ptr<PlaneExchange> halo_;  // fills the ghost layer: periodic self-copies or neighbour ranks
+  HaloBuffers haloBuffers_;
   CellFlags flags_;
   BoundaryLinks links_;
   PdfField<L, T> src_, dst_;
@@ -260,7 +262,7 @@ class FluidImpl final : public Fluid {
   std::int64_t steps_ = 0;
   std::unique_ptr<KEpsilonTransport> rans_;
 
-  // Mean speed of the fluid cells (the k-epsilon initial intensity refers to it).
+  // Mean speed of the fluid cells of all blocks (the k-epsilon initial intensity refers to it).
   double meanSpeed() const {
     double sum = 0.0;
     long n = 0;
@@ -274,7 +276,8 @@ class FluidImpl final : public Fluid {
       sum += std::sqrt(j[0] * j[0] + j[1] * j[1] + j[2] * j[2]) / rho;
       ++n;
     }
-    return n ? sum / double(n) : 0.0;
+    const double cells = halo_->sumOverBlocks(double(n));
+    return cells > 0.0 ? halo_->sumOverBlocks(sum) / cells : 0.0;
   }
 };
 

@@ -12,6 +12,7 @@ packages=(
   libgtest-dev                     # tests
   paraview paraview-dev python3-paraview   # VTK 9 writers (paraview-dev) and pvpython to check them
   python3-matplotlib               # report plots
+  libopenmpi-dev openmpi-bin       # MPI domain decomposition (lbm/parallel, its tests; not the ballast executable)
   xvfb                             # a display for pvpython's off-screen pictures (tools/report/render_stones.py)
 )
 missing=()

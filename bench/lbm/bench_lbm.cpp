@@ -40,7 +40,7 @@
 #include <nlohmann/json.hpp>
 
 #include "lbm/Fluid.h"
-#include "lbm/boundary/Periodic.h"
+#include "lbm/grid/Halo.h"
 #include "lbm/geometry/Box.h"
 #include "lbm/grid/PdfField.h"
 #include "lbm/lattice/D3Q19.h"
@@ -255,15 +255,17 @@ RunResult runModel(const FluidModel& m, int n, int threads, const Options& o) {
   return res;
 }
 
-// Share of a TRT D3Q19 double step spent in the (serial) periodic ghost copy, for the notes.
+// Share of a TRT D3Q19 double step spent in the periodic halo (pack, self-exchange, unpack), for the notes.
 double periodicCopySeconds(int n) {
   const Block block({n, n, n});
   PdfField<D3Q19, double> f(block);
-  applyPeriodic(block, {true, true, true}, f);
+  PeriodicSelf periodic({true, true, true});
+  HaloBuffers buffers;
+  exchangePopulations(block, periodic, f, buffers);
   double best = 1e30;
   for (int r = 0; r < 5; ++r) {
     const double t = omp_get_wtime();
-    applyPeriodic(block, {true, true, true}, f);
+    exchangePopulations(block, periodic, f, buffers);
     best = std::min(best, omp_get_wtime() - t);
   }
   return best;
@@ -398,7 +400,7 @@ int main(int argc, char** argv) {
     for (int t : o.threads) report(runModel(m, o.size, t, o), "ordinary_stores");
     unsetenv("BALLAST_LBM_NO_NT");
     const double tp = periodicCopySeconds(o.size);
-    std::printf("serial periodic ghost copy (lbm/boundary/Periodic.h), D3Q19 double %d^3: %.2f ms per step\n\n",
+    std::printf("periodic halo (lbm/grid/Halo.h, PeriodicSelf), D3Q19 double %d^3: %.2f ms per step\n\n",
                 o.size, tp * 1e3);
     out["periodic_copy_ms"] = tp * 1e3;
   }

@@ -2,7 +2,7 @@
 
 #include <stdexcept>
 
-#include "lbm/boundary/Periodic.h"
+#include "lbm/grid/Halo.h"
 #include "lbm/lattice/D3Q19.h"
 #include "lbm/lattice/D3Q27.h"
 
@@ -15,22 +15,33 @@ std::array<int, 3> global(const Block& b, std::size_t i) {
 }
 }  // namespace
 
-CellFlags voxelize(const Block& b, const Geometry& g) {
+// Ghost cells take the type of the global cell they stand for (wrapped on periodic axes); on a
+// face linked to a block (this one, periodic, or a neighbour rank) fluid ghosts are Ghost: copies
+// that the halo fills, not boundaries.
+CellFlags voxelize(const Block& b, const Geometry& g, const PlaneExchange& halo) {
   CellFlags flags(b);
-  for (std::size_t i = 0; i < b.cellCount(); ++i) flags[i] = g.classify(global(b, i));
+  const auto n = g.cells();
   const auto periodic = g.periodic();
-  for (int axis = 0; axis < 3; ++axis) {
-    if (!periodic[axis]) continue;
-    for (int side = 0; side < 2; ++side)
-      forEachPeriodicGhost(b, axis, side, [&](std::size_t ghost, std::size_t src) {
-        flags[ghost] = flags[src] == CellType::Fluid ? CellType::Ghost : flags[src];
-      });
+  for (std::size_t i = 0; i < b.cellCount(); ++i) {
+    auto c = global(b, i);
+    for (int a = 0; a < 3; ++a)
+      if (periodic[a]) c[a] = (c[a] % n[a] + n[a]) % n[a];
+    flags[i] = g.classify(c);
   }
+  for (int axis = 0; axis < 3; ++axis)
+    for (int side = 0; side < 2; ++side) {
+      if (!halo.linked(axis, side)) continue;
+      forEachGhost(b, axis, side, [&](std::size_t ghost, std::size_t) {
+        if (flags[ghost] == CellType::Fluid) flags[ghost] = CellType::Ghost;
+      });
+    }
   return flags;
 }
 
+CellFlags voxelize(const Block& b, const Geometry& g) { return voxelize(b, g, PeriodicSelf(g.periodic())); }
+
 template <class L>
-BoundaryLinks findBoundaryLinks(const Block& b, const CellFlags& flags, const Geometry& g) {
+BoundaryLinks findBoundaryLinks(const Block& b, const CellFlags& flags, const Geometry& g, const PlaneExchange& halo) {
   BoundaryLinks links;
   double shapeSum = 0.0;
   std::size_t shapeCount = 0;
@@ -64,15 +75,17 @@ BoundaryLinks findBoundaryLinks(const Block& b, const CellFlags& flags, const Ge
           }
         }
       }
-  if (shapeCount > 0) {
+  shapeSum = halo.sumOverBlocks(shapeSum);
+  const double inletCells = halo.sumOverBlocks(double(shapeCount));
+  if (inletCells > 0) {
     if (!(shapeSum > 0.0)) throw std::runtime_error("inlet profile has zero mean over the inlet cells");
-    const double norm = double(shapeCount) / shapeSum;
+    const double norm = inletCells / shapeSum;
     for (auto& l : links.inlet) l.shape *= norm;
   }
   return links;
 }
 
-template BoundaryLinks findBoundaryLinks<D3Q19>(const Block&, const CellFlags&, const Geometry&);
-template BoundaryLinks findBoundaryLinks<D3Q27>(const Block&, const CellFlags&, const Geometry&);
+template BoundaryLinks findBoundaryLinks<D3Q19>(const Block&, const CellFlags&, const Geometry&, const PlaneExchange&);
+template BoundaryLinks findBoundaryLinks<D3Q27>(const Block&, const CellFlags&, const Geometry&, const PlaneExchange&);
 
 }  // namespace ballast::lbm

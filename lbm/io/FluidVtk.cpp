@@ -2,79 +2,108 @@
 
 #include <algorithm>
 #include <cmath>
+#include <vector>
 
 #include <vtkDoubleArray.h>
 #include <vtkPointData.h>
 #include <vtkUnsignedCharArray.h>
 
+#include "lbm/grid/Halo.h"
+
 namespace ballast::lbm {
 
 namespace {
-vtkSmartPointer<vtkDoubleArray> makeArray(const char* name, int components, vtkIdType n) {
-  auto a = vtkSmartPointer<vtkDoubleArray>::New();
-  a->SetName(name);
-  a->SetNumberOfComponents(components);
-  a->SetNumberOfTuples(n);
-  return a;
-}
+
+// One output array as per-cell component fields of the block (ghosts included, so that a halo
+// can fill the layer a piece shares with its high neighbour).
+struct OutputArray {
+  const char* name;
+  int components;
+  std::vector<std::vector<double>> values;
+};
+
 }  // namespace
 
-vtkSmartPointer<vtkImageData> fluidToVtk(const Fluid& fluid, const UnitConverter& units) {
+vtkSmartPointer<vtkImageData> fluidToVtk(const Fluid& fluid, const UnitConverter& units, PlaneExchange* halo,
+                                         std::array<int, 3> wholeCells) {
   const Block& b = fluid.block();
-  auto image = vtkSmartPointer<vtkImageData>::New();
-  image->SetDimensions(b.size[0], b.size[1], b.size[2]);
-  image->SetSpacing(units.dx, units.dx, units.dx);
-  image->SetOrigin((b.origin[0] + 0.5) * units.dx, (b.origin[1] + 0.5) * units.dx, (b.origin[2] + 0.5) * units.dx);
-  const vtkIdType n = vtkIdType(b.interiorCount());
-  auto velocity = makeArray("velocity", 3, n);
-  auto pressure = makeArray("pressure", 1, n);
-  auto viscosity = makeArray("apparent_viscosity", 1, n);
-  auto shear = makeArray("shear_rate", 1, n);
+  const std::size_t cells = b.cellCount();
   const double* eps = fluid.volumeFraction();  // volume-averaged fluid only
-  auto voidFraction = makeArray("void_fraction", 1, eps ? n : 0);
   const KEpsilonTransport* rans = fluid.rans();  // k-epsilon fields, SI: k m^2/s^2, eps m^2/s^3, nu_t m^2/s
-  const vtkIdType nr = rans ? n : 0;
-  auto tke = makeArray("turbulent_kinetic_energy", 1, nr);
-  auto dissipation = makeArray("dissipation_rate", 1, nr);
-  auto eddy = makeArray("eddy_viscosity", 1, nr);
+  std::vector<OutputArray> arrays = {{"velocity", 3, {}}, {"pressure", 1, {}}, {"apparent_viscosity", 1, {}},
+                                     {"shear_rate", 1, {}}};
+  if (eps) arrays.push_back({"void_fraction", 1, {}});
+  if (rans) {
+    arrays.push_back({"turbulent_kinetic_energy", 1, {}});
+    arrays.push_back({"dissipation_rate", 1, {}});
+    arrays.push_back({"eddy_viscosity", 1, {}});
+  }
+  arrays.push_back({"cell_type", 1, {}});
+  for (OutputArray& a : arrays) a.values.assign(std::size_t(a.components), std::vector<double>(cells, 0.0));
+  auto& velocity = arrays[0].values;
+  auto& pressure = arrays[1].values[0];
+  auto& viscosity = arrays[2].values[0];
+  auto& shear = arrays[3].values[0];
+  auto& type = arrays.back().values[0];
+  const std::size_t extra = eps ? 5 : 4;
   const double c = units.dx / units.dt;
-  auto type = vtkSmartPointer<vtkUnsignedCharArray>::New();
-  type->SetName("cell_type");
-  type->SetNumberOfTuples(n);
-  vtkIdType k = 0;
   for (int z = 0; z < b.size[2]; ++z)
     for (int y = 0; y < b.size[1]; ++y)
-      for (int x = 0; x < b.size[0]; ++x, ++k) {
+      for (int x = 0; x < b.size[0]; ++x) {
         const std::size_t i = b.index(x, y, z);
         const CellType t = fluid.flags()[i];
-        type->SetValue(k, static_cast<unsigned char>(t));
-        if (eps) voidFraction->SetValue(k, eps[i]);
+        type[i] = double(static_cast<unsigned char>(t));
+        if (eps) arrays[4].values[0][i] = eps[i];
         if (rans) {
-          tke->SetValue(k, rans->k()[i] * c * c);
-          dissipation->SetValue(k, rans->epsilon()[i] * c * c / units.dt);
-          eddy->SetValue(k, units.viscosityToSI(rans->nuT()[i]));
+          arrays[extra].values[0][i] = rans->k()[i] * c * c;
+          arrays[extra + 1].values[0][i] = rans->epsilon()[i] * c * c / units.dt;
+          arrays[extra + 2].values[0][i] = units.viscosityToSI(rans->nuT()[i]);
         }
-        if (t != CellType::Fluid) {
-          velocity->SetTuple3(k, 0.0, 0.0, 0.0);
-          pressure->SetValue(k, 0.0);
-          viscosity->SetValue(k, 0.0);
-          shear->SetValue(k, 0.0);
-          continue;
-        }
+        if (t != CellType::Fluid) continue;  // non-fluid cells: zero velocity, pressure, viscosity
         const CellState s = fluid.cell(i);
-        velocity->SetTuple3(k, units.velocityToSI(s.u[0]), units.velocityToSI(s.u[1]), units.velocityToSI(s.u[2]));
-        pressure->SetValue(k, units.pressureToSI(s.rho));
-        viscosity->SetValue(k, units.viscosityToSI(s.nu) * units.rho);
-        shear->SetValue(k, units.shearRateToSI(s.gammaDot));
+        for (int a = 0; a < 3; ++a) velocity[std::size_t(a)][i] = units.velocityToSI(s.u[std::size_t(a)]);
+        pressure[i] = units.pressureToSI(s.rho);
+        viscosity[i] = units.viscosityToSI(s.nu) * units.rho;
+        shear[i] = units.shearRateToSI(s.gammaDot);
       }
+
+  // Structured pieces share their boundary points: a block with a neighbour above (inside the
+  // whole grid) also writes that neighbour's first plane, which the halo brings.
+  int hi[3];
+  for (int a = 0; a < 3; ++a) hi[a] = b.size[a] - 1;
+  if (halo) {
+    std::vector<std::vector<double>*> fields;
+    for (OutputArray& a : arrays)
+      for (auto& v : a.values) fields.push_back(&v);
+    HaloBuffers buffers;
+    exchangeFields(b, *halo, fields, buffers);
+    for (int a = 0; a < 3; ++a)
+      if (halo->linked(a, 1) && b.origin[a] + b.size[a] < wholeCells[a]) ++hi[a];
+  }
+
+  auto image = vtkSmartPointer<vtkImageData>::New();
+  // Extent in global cell indices, origin at the centre of global cell 0: the blocks of a
+  // decomposition are pieces of one image (coupling/output/PieceSummary.h).
+  image->SetExtent(b.origin[0], b.origin[0] + hi[0], b.origin[1], b.origin[1] + hi[1], b.origin[2], b.origin[2] + hi[2]);
+  image->SetSpacing(units.dx, units.dx, units.dx);
+  image->SetOrigin(0.5 * units.dx, 0.5 * units.dx, 0.5 * units.dx);
+  const vtkIdType n = vtkIdType(hi[0] + 1) * (hi[1] + 1) * (hi[2] + 1);
   auto* pd = image->GetPointData();
-  pd->AddArray(velocity);
-  pd->AddArray(pressure);
-  pd->AddArray(viscosity);
-  pd->AddArray(shear);
-  if (eps) pd->AddArray(voidFraction);
-  if (rans) pd->AddArray(tke), pd->AddArray(dissipation), pd->AddArray(eddy);
-  pd->AddArray(type);
+  for (const OutputArray& a : arrays) {
+    vtkSmartPointer<vtkDataArray> out;
+    if (&a == &arrays.back()) out = vtkSmartPointer<vtkUnsignedCharArray>::New();
+    else out = vtkSmartPointer<vtkDoubleArray>::New();
+    out->SetName(a.name);
+    out->SetNumberOfComponents(a.components);
+    out->SetNumberOfTuples(n);
+    vtkIdType k = 0;
+    for (int z = 0; z <= hi[2]; ++z)
+      for (int y = 0; y <= hi[1]; ++y)
+        for (int x = 0; x <= hi[0]; ++x, ++k)
+          for (int comp = 0; comp < a.components; ++comp)
+            out->SetComponent(k, comp, a.values[std::size_t(comp)][b.index(x, y, z)]);
+    pd->AddArray(out);
+  }
   pd->SetActiveVectors("velocity");
   return image;
 }

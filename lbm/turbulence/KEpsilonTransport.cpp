@@ -4,7 +4,7 @@
 #include <cmath>
 #include <limits>
 
-#include "lbm/boundary/Periodic.h"
+#include "lbm/grid/Halo.h"
 
 namespace ballast::lbm {
 
@@ -87,15 +87,8 @@ void KEpsilonTransport::initialize(double u) {
   eddyViscosityFromKEpsilon();
 }
 
-void KEpsilonTransport::fillGhosts(std::array<bool, 3> periodic) {
-  for (int axis = 0; axis < 3; ++axis) {
-    if (!periodic[axis]) continue;
-    for (int side = 0; side < 2; ++side)
-      forEachPeriodicGhost(block_, axis, side, [&](std::size_t gi, std::size_t si) {
-        k_[gi] = k_[si], eps_[gi] = eps_[si], nuT_[gi] = nuT_[si], nuMol_[gi] = nuMol_[si];
-        for (auto& f : u_) f[gi] = f[si];
-      });
-  }
+void KEpsilonTransport::fillGhosts(PlaneExchange& halo) {
+  exchangeFields(block_, halo, {&k_, &eps_, &nuT_, &nuMol_, &u_[0], &u_[1], &u_[2]}, haloBuffers_);
 }
 
 // Bound of the explicit coefficient sum of any cell: six faces of diffusion plus the outflow.
@@ -112,11 +105,12 @@ double KEpsilonTransport::maxCoefficient(const CellFlags& flags) const {
   return 6.0 * gamma + flow;
 }
 
-void KEpsilonTransport::update(const CellFlags& flags, std::array<bool, 3> periodic) {
-  fillGhosts(periodic);
-  const int n = std::max(1, int(std::ceil(maxCoefficient(flags) / 0.9)));
+void KEpsilonTransport::update(const CellFlags& flags, PlaneExchange& halo) {
+  fillGhosts(halo);
+  // Every block takes the same number of sub-steps (the largest any block needs).
+  const int n = std::max(1, int(std::ceil(halo.maxOverBlocks(maxCoefficient(flags)) / 0.9)));
   for (int s = 0; s < n; ++s) {
-    if (s > 0) fillGhosts(periodic);
+    if (s > 0) fillGhosts(halo);
     subStep(flags, 1.0 / n);
   }
   stats_.subSteps = n;

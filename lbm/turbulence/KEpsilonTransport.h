@@ -10,7 +10,7 @@
 //   - Inputs are what the kernel recorded in the last collision (RansEddyViscosity::observe):
 //     velocity, shear rate sqrt(2 S:S) (P_k = nu_t gammaDot^2) and the molecular (power-law) viscosity.
 //   - Boundaries: inlet cells carry k_in = 3/2 (I U)^2, eps_in = C_mu^(3/4) k_in^(3/2) / l; outlet and
-//     periodic: zero gradient / copies. Walls, standard model: zero flux of k, the log-law wall
+//     periodic or a neighbouring block: ghost copies (lbm/grid/Halo.h). Walls, standard model: zero flux of k, the log-law wall
 //     function in the wall-adjacent cells (eps fixed, production tau_w du/dy) and a tangential slip
 //     velocity for the bounce-back links that makes the lattice carry the log-law wall shear
 //     (NoSlipWall with wall velocity; docs/turbulence.md). Walls, Lam-Bremhorst: k = 0 at the wall,
@@ -25,6 +25,8 @@
 #include "lbm/geometry/Geometry.h"
 #include "lbm/grid/Block.h"
 #include "lbm/grid/CellFlags.h"
+#include "lbm/grid/Halo.h"
+#include "lbm/grid/PlaneExchange.h"
 #include "lbm/turbulence/KEpsilon.h"
 
 namespace ballast::lbm {
@@ -62,7 +64,7 @@ class KEpsilonTransport {
   void setInletVelocity(double u);
   // One lattice step: transport k and eps with the flow the kernel recorded, then nu_t and the
   // wall slip velocities for the next step. flags: the current cell types (moving stones).
-  void update(const CellFlags& flags, std::array<bool, 3> periodic);
+  void update(const CellFlags& flags, PlaneExchange& halo);
 
   // Fields (cell index as Block::index) the kernel reads (nu_t) and writes (the rest).
   const double* eddyViscosity() const { return nuT_.data(); }
@@ -107,7 +109,7 @@ class KEpsilonTransport {
   void subStep(const CellFlags& flags, double dt);
   void wallFunction();
   void eddyViscosityFromKEpsilon();
-  void fillGhosts(std::array<bool, 3> periodic);
+  void fillGhosts(PlaneExchange& halo);
   double maxCoefficient(const CellFlags& flags) const;
   double wallViscosity(const WallCell& w, double uTangential) const;
   std::array<double, 3> tangentialVelocity(const WallCell& w, double* magnitude) const;
@@ -115,6 +117,7 @@ class KEpsilonTransport {
   Block block_;
   RansSettings settings_;
   std::vector<double> k_, eps_, nuT_, kNew_, epsNew_, u_[3], g_, nuMol_, wallY_;
+  HaloBuffers haloBuffers_;
   std::vector<WallCell> wallCells_;
   std::vector<std::int32_t> wallCellOf_;       // per cell: index into wallCells_, -1 if none
   std::vector<std::int32_t> linkCell_;         // per wall link: index into wallCells_, -1 if none

@@ -111,3 +111,15 @@ ballast_test(unresolved_coupling_tests LABEL unit LIBS ballast_coupling SOURCES
 # Settling and packed bed: ~20 s in Release, label validation (the sanitizer pass skips them).
 ballast_test(unresolved_validation_tests LABEL validation LIBS ballast_coupling SOURCES
   unresolved/test_unresolved_validation.cpp)
+
+# Parallel output (issue 8): ranks write .vti pieces and a .pvti; ParaView opens it as one image
+# equal to the undivided run. Label mpi (and paraview): not in the sanitizer pass.
+if(BALLAST_MPI AND PVPYTHON)
+  add_executable(write_decomposed_fluid output/write_decomposed_fluid.cpp)
+  target_link_libraries(write_decomposed_fluid PRIVATE ballast_coupling ballast_lbm_mpi)
+  add_test(NAME paraview_opens_decomposed_fluid
+    COMMAND sh -c "rm -rf pv_pieces && ${MPIEXEC_EXECUTABLE} ${MPIEXEC_NUMPROC_FLAG} 4 --oversubscribe $<TARGET_FILE:write_decomposed_fluid> pv_pieces && ${PVPYTHON} ${PROJECT_SOURCE_DIR}/tests/coupling/output/check_decomposed_fluid.py pv_pieces"
+    WORKING_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR})
+  set_tests_properties(paraview_opens_decomposed_fluid PROPERTIES LABELS "mpi;paraview" TIMEOUT 300
+    ENVIRONMENT "OMP_NUM_THREADS=1;OMPI_ALLOW_RUN_AS_ROOT=1;OMPI_ALLOW_RUN_AS_ROOT_CONFIRM=1")
+endif()

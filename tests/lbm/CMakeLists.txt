@@ -15,3 +15,16 @@ target_link_libraries(lbm_validation PRIVATE ballast_lbm)
 ballast_test(lbm_validation_tests LABEL validation LIBS ballast_lbm SOURCES
   test_tgv1600_validation.cpp
   turbulence/test_turbulent_pipe.cpp)
+
+# Domain decomposition against one block (lbm/parallel), on 2 and on 4 ranks (oversubscribed on
+# a 2-core machine). Label mpi: the Release ctest runs it, the sanitizer pass (-L unit) does not.
+if(BALLAST_MPI)
+  add_executable(test_decomposed_fluid parallel/test_decomposed_fluid.cpp)
+  target_link_libraries(test_decomposed_fluid PRIVATE ballast_lbm_mpi GTest::gtest)
+  foreach(np 2 4)
+    add_test(NAME decomposed_fluid_np${np}
+      COMMAND ${MPIEXEC_EXECUTABLE} ${MPIEXEC_NUMPROC_FLAG} ${np} --oversubscribe $<TARGET_FILE:test_decomposed_fluid>)
+    set_tests_properties(decomposed_fluid_np${np} PROPERTIES LABELS mpi TIMEOUT 300
+      ENVIRONMENT "OMP_NUM_THREADS=1;OMPI_ALLOW_RUN_AS_ROOT=1;OMPI_ALLOW_RUN_AS_ROOT_CONFIRM=1;OMPI_MCA_rmaps_base_oversubscribe=1")
+  endforeach()
+endif()

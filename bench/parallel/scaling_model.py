@@ -1,0 +1,146 @@
+#!/usr/bin/env python3
+"""Scaling model of the MPI decomposition to full-height pipes (docs/scaling.md, issue 8).
+
+Input: the halo cost measured here (bench/parallel/halo_cost, JSON): the compute time per cell
+of one rank (one core) and the shared-memory message latency and bandwidth between two ranks.
+Assumed (not measurable on this 2-core machine, stated in docs/scaling.md): a node of CORES
+cores with NODE_BW of memory bandwidth, and a network of latency NET_ALPHA and bandwidth NET_BETA
+per node.
+
+Model (no overlap of communication and computation: an upper bound on the step time):
+  pipe: 0.3 m diameter, HEIGHT m, 16 or 24 cells per 75 mm stone: dx = 0.075/cpd,
+  N = ceil(0.3/dx) + 2 cells across (walls), Z = HEIGHT/dx planes, N^2 Z cells;
+  P nodes each hold a slab of Z/P planes along the axis; inside a node CORES ranks split the slab
+  along the axis while it has >= 2 planes per rank, else across (y, then x);
+  compute per node = max(cells/node * t_cell / CORES, cells/node * bytes_cell / NODE_BW);
+  intra-node halo: per rank and split axis 2 Sendrecv of 5 populations x face cells x 8 B, at the
+  measured alpha, beta; inter-node halo: the node's two axial faces, NET_ALPHA + bytes/NET_BETA
+  each way; one allreduce per step (k-epsilon sub-steps, stone forces): 2 log2(P CORES) NET_ALPHA.
+Outputs: docs/scaling/model.csv, docs/scaling/scaling.png, docs/scaling/tables.md.
+Usage: /usr/bin/python3 bench/parallel/scaling_model.py docs/scaling/halo_cost.json
+"""
+import csv
+import json
+import math
+import sys
+from pathlib import Path
+
+CORES = 64            # cores per node (assumed)
+NODE_BW = 200e9       # B/s memory bandwidth per node (assumed, 2-socket DDR5)
+NET_ALPHA = 2e-6      # s, network latency (assumed, InfiniBand HDR)
+NET_BETA = 12.5e9     # B/s per node and direction (assumed, HDR100 = 100 Gb/s)
+HEIGHT = 30.0         # m
+DIAMETER = 0.3        # m
+STONE = 0.075         # m
+CROSSING = 5          # D3Q19 populations crossing a face
+BYTES_CELL = 2 * 19 * 8 + 1 + 16  # two lattices + flag + shear-rate state (Fluid::bytesPerCellUpdate)
+
+
+def grid(cpd):
+    dx = STONE / cpd
+    n = math.ceil(DIAMETER / dx) + 2
+    return dx, n, round(HEIGHT / dx)
+
+
+def split_in_node(n, planes):
+    """Ranks per axis (x, y, z) for CORES ranks on a slab of n x n x planes."""
+    pz = min(CORES, max(1, planes // 2))
+    while CORES % pz:
+        pz -= 1
+    rest = CORES // pz
+    py = 1
+    while py * py < rest:
+        py *= 2
+    px = rest // py
+    return px, py, pz
+
+
+def step_time(cpd, nodes, measured, height=HEIGHT):
+    dx, n, _ = grid(cpd)
+    z = round(height / dx)
+    planes = max(1, z // nodes)
+    cells = n * n * planes
+    compute = max(cells * measured["t_cell"] / CORES, cells * BYTES_CELL / NODE_BW)
+    px, py, pz = split_in_node(n, planes)
+    bx, by, bz = n / px, n / py, planes / pz
+    faces = {0: by * bz if px > 1 else 0, 1: bx * bz if py > 1 else 0, 2: bx * by if pz > 1 else 0}
+    intra = sum(2 * (measured["alpha"] + CROSSING * f * 8 / measured["beta"]) for f in faces.values() if f)
+    face_bytes = CROSSING * n * n * 8
+    inter = 2 * (NET_ALPHA + face_bytes / NET_BETA) if nodes > 1 else 0.0
+    reduce = 2 * math.log2(nodes * CORES) * NET_ALPHA if nodes > 1 else 0.0
+    return {"cells": n * n * z, "planes_per_node": planes, "compute": compute, "intra": intra,
+            "inter": inter, "reduce": reduce, "step": compute + intra + inter + reduce,
+            "ranks": (px, py, pz)}
+
+
+def measured_from(path):
+    j = json.loads(Path(path).read_text())
+    pp = sorted(j["ping_pong"], key=lambda r: r["bytes"])
+    alpha = pp[0]["seconds"]
+    big = pp[-1]
+    beta = big["bytes"] / max(big["seconds"] - alpha, 1e-12)
+    # one rank, one thread: compute-only step time per cell
+    t_cell = j["compute_only_s"] / j["block_cells"] * j["omp_threads"]
+    return {"alpha": alpha, "beta": beta, "t_cell": t_cell, "json": j}
+
+
+def main():
+    m = measured_from(sys.argv[1] if len(sys.argv) > 1 else "docs/scaling/halo_cost.json")
+    out = Path("docs/scaling")
+    out.mkdir(parents=True, exist_ok=True)
+    node_counts = [1, 2, 4, 8, 16, 32, 64, 128, 256, 512, 1000]
+    rows = []
+    for cpd in (16, 24):
+        t1 = step_time(cpd, 1, m)["step"]
+        for p in node_counts:
+            s = step_time(cpd, p, m)
+            weak = step_time(cpd, p, m, height=p * 1.0)  # 1 m of pipe per node
+            weak1 = step_time(cpd, 1, m, height=1.0)
+            rows.append({"cells_per_stone": cpd, "nodes": p, "cells": s["cells"], "planes_per_node": s["planes_per_node"],
+                         "step_s": s["step"], "compute_s": s["compute"], "intra_halo_s": s["intra"],
+                         "inter_halo_s": s["inter"], "allreduce_s": s["reduce"],
+                         "strong_efficiency": t1 / (p * s["step"]), "weak_efficiency": weak1["step"] / weak["step"],
+                         "steps_per_s": 1.0 / s["step"]})
+    with open(out / "model.csv", "w", newline="") as f:
+        w = csv.DictWriter(f, fieldnames=list(rows[0]))
+        w.writeheader()
+        w.writerows(rows)
+    lines = [f"Measured here: t_cell = {m['t_cell'] * 1e9:.1f} ns per cell and core (compute only), "
+             f"shared-memory alpha = {m['alpha'] * 1e6:.2f} us, beta = {m['beta'] / 1e9:.2f} GB/s; "
+             f"halo share of the 2-rank step {m['json']['halo_share'] * 100:.1f} %.", "",
+             "| cells/stone | nodes | cells | planes/node | step (ms) | compute | intra halo | inter halo | allreduce | strong eff. | weak eff. |",
+             "|---|---|---|---|---|---|---|---|---|---|---|"]
+    for r in rows:
+        lines.append(f"| {r['cells_per_stone']} | {r['nodes']} | {r['cells']:.3g} | {r['planes_per_node']} | "
+                     f"{r['step_s'] * 1e3:.3g} | {r['compute_s'] * 1e3:.3g} | {r['intra_halo_s'] * 1e3:.3g} | "
+                     f"{r['inter_halo_s'] * 1e3:.3g} | {r['allreduce_s'] * 1e3:.3g} | {r['strong_efficiency']:.2f} | "
+                     f"{r['weak_efficiency']:.2f} |")
+    (out / "tables.md").write_text("\n".join(lines) + "\n")
+    print("\n".join(lines))
+    import matplotlib
+    matplotlib.use("Agg")
+    import matplotlib.pyplot as plt
+    fig, ax = plt.subplots(1, 2, figsize=(10, 4))
+    for cpd, style in ((16, "o-"), (24, "s-")):
+        sel = [r for r in rows if r["cells_per_stone"] == cpd]
+        ax[0].loglog([r["nodes"] for r in sel], [r["steps_per_s"] for r in sel], style, label=f"{cpd} cells / 75 mm")
+        ax[1].semilogx([r["nodes"] for r in sel], [r["strong_efficiency"] for r in sel], style, label=f"strong, {cpd}")
+        ax[1].semilogx([r["nodes"] for r in sel], [r["weak_efficiency"] for r in sel], style.replace("-", "--"),
+                       label=f"weak (1 m per node), {cpd}")
+    ax[0].set_xlabel("nodes")
+    ax[0].set_ylabel("fluid steps per second, 30 m pipe")
+    ax[0].grid(True, which="both", alpha=0.3)
+    ax[0].legend()
+    ax[1].set_xlabel("nodes")
+    ax[1].set_ylabel("parallel efficiency")
+    ax[1].set_ylim(0, 1.05)
+    ax[1].grid(True, which="both", alpha=0.3)
+    ax[1].legend(fontsize=8)
+    fig.suptitle(f"Model: {CORES} cores/node, {NODE_BW / 1e9:.0f} GB/s/node, network {NET_ALPHA * 1e6:.0f} us + "
+                 f"{NET_BETA / 1e9:.1f} GB/s (assumed); t_cell, shared-memory alpha/beta measured here")
+    fig.tight_layout()
+    fig.savefig(out / "scaling.png", dpi=120)
+
+
+if __name__ == "__main__":
+    main()
