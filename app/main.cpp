@@ -27,36 +27,45 @@ namespace fs = std::filesystem;
 namespace {
 
 // Run-time estimate: the scene itself, run here for its first steps (boundaries, stones,
-// coupling, series and output included) in a scratch folder, the time per step scaled to the
-// whole run plus the set-up. A first probe of 20 steps sizes a second one of about 3 s.
+// coupling, series and output included) in a scratch folder. A probe of 10 steps and a longer one
+// (2 s more) separate the cost per step from the cost per run (the first and the final output):
+// total = set-up + per run + steps x per step.
 struct RunTimeEstimate {
-  double setupSeconds = 0.0, stepSeconds = 0.0, totalSeconds = 0.0;
+  double setupSeconds = 0.0, perRunSeconds = 0.0, stepSeconds = 0.0, totalSeconds = 0.0;
   std::int64_t probeSteps = 0;
   std::size_t fluidCells = 0;
 };
 
 RunTimeEstimate estimateRunTime(const coupling::Scene& s, const coupling::Derived& d) {
   const fs::path scratch = fs::temp_directory_path() / ("ballast-check-" + std::to_string(::getpid()));
-  auto probe = [&](std::int64_t steps, RunTimeEstimate& e) {
+  RunTimeEstimate e;
+  auto probe = [&](std::int64_t steps) {  // seconds of run() for `steps` steps
     coupling::Scene p = s;
     p.endTime_s = double(steps) * d.units.dt;
+    p.dt_s = d.units.dt;  // the whole run's dt (a target Mach would see only the probe's inlet speeds)
     const auto t0 = std::chrono::steady_clock::now();
     coupling::Simulation sim(p, {scratch, /*quiet=*/true, /*restart=*/false});
     const auto t1 = std::chrono::steady_clock::now();
     sim.run();
     const auto t2 = std::chrono::steady_clock::now();
     e.setupSeconds = std::chrono::duration<double>(t1 - t0).count();
-    e.stepSeconds = std::chrono::duration<double>(t2 - t1).count() / double(steps);
-    e.probeSteps = steps;
     e.fluidCells = lbm::fluidStatistics(sim.fluid()).fluidCells;
+    e.probeSteps = steps;
+    return std::chrono::duration<double>(t2 - t1).count();
   };
-  RunTimeEstimate e;
-  const std::int64_t first = std::min<std::int64_t>(20, d.steps);
-  probe(first, e);
-  const auto second = std::min<std::int64_t>(d.steps, std::max<std::int64_t>(first, std::int64_t(3.0 / e.stepSeconds)));
-  if (second > first) probe(second, e);
+  const std::int64_t n1 = std::min<std::int64_t>(10, d.steps);
+  const double t1 = probe(n1);
+  e.stepSeconds = t1 / double(n1);
+  // Longer probes (x4 each) until the steps beyond the first probe took 2 s, or the whole run.
+  for (std::int64_t n = 4 * n1; n1 < d.steps; n *= 4) {
+    n = std::min<std::int64_t>(n, d.steps);
+    const double t = probe(n);
+    e.stepSeconds = std::max(0.0, (t - t1) / double(n - n1));
+    e.perRunSeconds = std::max(0.0, t1 - e.stepSeconds * double(n1));
+    if (t - t1 >= 2.0 || n == d.steps) break;
+  }
   fs::remove_all(scratch);
-  e.totalSeconds = e.setupSeconds + e.stepSeconds * double(d.steps);
+  e.totalSeconds = e.setupSeconds + e.perRunSeconds + e.stepSeconds * double(d.steps);
   return e;
 }
 
@@ -94,10 +103,10 @@ int check(const coupling::Scene& s) {
               d.tauMin, (d.tauMin - 0.5) / (d.tauLimit - 0.5), d.mach, d.machLimit / d.mach);
   std::printf("memory           %.1f MiB (%.0f B per cell)\n", d.memoryBytes / 1048576.0, d.bytesPerCell);
   const RunTimeEstimate e = estimateRunTime(s, d);
-  std::printf("run time         ~%.3g s (set-up %.3g s + %lld steps x %.3g ms, probed here on the scene's first %lld "
-              "steps; %.1f MLUPS over the fluid cells)\n",
-              e.totalSeconds, e.setupSeconds, (long long)d.steps, e.stepSeconds * 1e3, (long long)e.probeSteps,
-              double(e.fluidCells) / e.stepSeconds / 1e6);
+  std::printf("run time         ~%.3g s (set-up %.3g s + per run %.3g s + %lld steps x %.3g ms, probed here on the "
+              "scene's first 10 and %lld steps; %.2f MLUPS over the fluid cells)\n",
+              e.totalSeconds, e.setupSeconds, e.perRunSeconds, (long long)d.steps, e.stepSeconds * 1e3,
+              (long long)e.probeSteps, double(e.fluidCells) / e.stepSeconds / 1e6);
   if (s.stones.enabled) {
     std::printf("stones           %.0f of d = %g m (%.3g cells), rho %g kg/m^3, on a screen at %g m\n", d.stoneCount,
                 s.stones.diameter_m, d.stoneDiameterCells, s.stones.density_kg_m3, s.stones.screenHeight_m);

@@ -148,7 +148,8 @@ int main(int argc, char** argv) {
   j["message_s"] = msgMax;
   j["compute_only_s"] = tCompute;
   j["halo_bytes_sent_per_step"] = bytesPerStep;
-  j["halo_share"] = (tStep - tCompute) / tStep;
+  j["message_share"] = msgMax / tStep;                 // MPI messages / decomposed step
+  j["step_difference_share"] = (tStep - tCompute) / tStep;  // messages + pack/unpack, within timing noise
   nlohmann::json pp = nlohmann::json::array();
   if (size >= 2) {
     const int planeMessage = 5 * nxy * nxy;  // doubles: 5 crossing directions of one plane

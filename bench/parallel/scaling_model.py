@@ -107,7 +107,8 @@ def main():
         w.writerows(rows)
     lines = [f"Measured here: t_cell = {m['t_cell'] * 1e9:.1f} ns per cell and core (compute only), "
              f"shared-memory alpha = {m['alpha'] * 1e6:.2f} us, beta = {m['beta'] / 1e9:.2f} GB/s; "
-             f"halo share of the 2-rank step {m['json']['halo_share'] * 100:.1f} %.", "",
+             f"MPI messages {m['json']['message_share'] * 100:.1f} % of the 2-rank step "
+             f"(decomposed - isolated step: {m['json']['step_difference_share'] * 100:+.1f} %, within the timing noise).", "",
              "| cells/stone | nodes | cells | planes/node | step (ms) | compute | intra halo | inter halo | allreduce | strong eff. | weak eff. |",
              "|---|---|---|---|---|---|---|---|---|---|---|"]
     for r in rows:
@@ -121,12 +122,13 @@ def main():
     matplotlib.use("Agg")
     import matplotlib.pyplot as plt
     fig, ax = plt.subplots(1, 2, figsize=(10, 4))
-    for cpd, style in ((16, "o-"), (24, "s-")):
+    for cpd, style, color in ((16, "o-", "C0"), (24, "s-", "C1")):
         sel = [r for r in rows if r["cells_per_stone"] == cpd]
-        ax[0].loglog([r["nodes"] for r in sel], [r["steps_per_s"] for r in sel], style, label=f"{cpd} cells / 75 mm")
-        ax[1].semilogx([r["nodes"] for r in sel], [r["strong_efficiency"] for r in sel], style, label=f"strong, {cpd}")
-        ax[1].semilogx([r["nodes"] for r in sel], [r["weak_efficiency"] for r in sel], style.replace("-", "--"),
-                       label=f"weak (1 m per node), {cpd}")
+        nodes = [r["nodes"] for r in sel]
+        ax[0].loglog(nodes, [r["steps_per_s"] for r in sel], style, color=color, label=f"{cpd} cells / 75 mm")
+        ax[1].semilogx(nodes, [r["strong_efficiency"] for r in sel], style, color=color, label=f"strong, {cpd} cells")
+        ax[1].semilogx(nodes, [r["weak_efficiency"] for r in sel], style.replace("-", "--"), color=color,
+                       mfc="none", label=f"weak (1 m of pipe per node), {cpd} cells")
     ax[0].set_xlabel("nodes")
     ax[0].set_ylabel("fluid steps per second, 30 m pipe")
     ax[0].grid(True, which="both", alpha=0.3)
@@ -136,8 +138,9 @@ def main():
     ax[1].set_ylim(0, 1.05)
     ax[1].grid(True, which="both", alpha=0.3)
     ax[1].legend(fontsize=8)
-    fig.suptitle(f"Model: {CORES} cores/node, {NODE_BW / 1e9:.0f} GB/s/node, network {NET_ALPHA * 1e6:.0f} us + "
-                 f"{NET_BETA / 1e9:.1f} GB/s (assumed); t_cell, shared-memory alpha/beta measured here")
+    fig.suptitle(f"30 m pipe, model: {CORES} cores/node, {NODE_BW / 1e9:.0f} GB/s per node, network "
+                 f"{NET_ALPHA * 1e6:.0f} us + {NET_BETA / 1e9:.1f} GB/s (assumed);\n"
+                 f"compute per cell and shared-memory messages measured here", fontsize=9)
     fig.tight_layout()
     fig.savefig(out / "scaling.png", dpi=120)
 
