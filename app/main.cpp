@@ -11,6 +11,7 @@
 #include <cstdio>
 #include <filesystem>
 #include <iostream>
+#include <map>
 
 #include "coupling/output/AtomicFile.h"
 #include "coupling/resolved/drag/FixedSphereDrag.h"
@@ -158,6 +159,10 @@ int main(int argc, char** argv) {
   drag->add_option("--length", dragBase.lengthDiameters, "inlet-outlet length L / D");
   drag->add_flag("--les", dragBase.les, "Smagorinsky closure (Re ~ 1000)");
   drag->add_flag("--simple", dragSimple, "simple bounce-back instead of Bouzidi");
+  drag->add_option("--collision", dragBase.collision, "collision operator: bgk, trt (default) or regularized")
+      ->transform(CLI::CheckedTransformer(std::map<std::string, lbm::CollisionKind>{
+          {"bgk", lbm::CollisionKind::BGK}, {"trt", lbm::CollisionKind::TRT},
+          {"regularized", lbm::CollisionKind::Regularized}}, CLI::ignore_case));
   drag->add_option("--out", outDir, "output folder (default: out)");
 
   std::vector<std::string> varyArgs;

@@ -1,4 +1,4 @@
-"""Plot of cases/resolved/drag_schemes.sh: Cd error against wall time per boundary scheme.
+"""Plot of cases/resolved/drag_schemes.sh: Cd error against wall time per boundary scheme and operator.
 
 Two errors per run: against Schiller-Naumann (the unconfined sphere; the W = 8 D periodic box
 adds its confinement, the same for every scheme and resolution), and against the finest Bouzidi
@@ -16,7 +16,9 @@ import matplotlib.pyplot as plt
 
 out = Path(sys.argv[1])
 rows = []
-for scheme in ("bouzidi", "simple"):
+VARIANTS = (("bouzidi", "Bouzidi, TRT", "o"), ("simple", "simple bounce-back, TRT", "s"),
+            ("regularized", "Bouzidi, regularized", "^"))
+for scheme, _, _ in VARIANTS:
     for r in csv.DictReader(open(out / scheme / "drag.csv")):
         r["scheme"] = scheme
         rows.append(r)
@@ -31,12 +33,12 @@ with open(docs / "drag_schemes.csv", "w", newline="") as f:
         w.writerow([r["scheme"], r["Re"], r["cells_per_diameter"], r["Cd"], r["error"],
                     f"{float(r['Cd']) / cd_best - 1:.5f}", r["wall_s"], r["steps"]])
 fig, ax = plt.subplots(figsize=(6, 4))
-for scheme, marker in (("bouzidi", "o"), ("simple", "s")):
+for scheme, label, marker in VARIANTS:
     sel = [r for r in rows if r["scheme"] == scheme]
     t = [float(r["wall_s"]) for r in sel]
-    ax.plot(t, [100 * float(r["error"]) for r in sel], marker + "-", label=f"{scheme}: vs Schiller-Naumann")
+    ax.plot(t, [100 * float(r["error"]) for r in sel], marker + "-", label=f"{label}: vs Schiller-Naumann")
     ax.plot(t, [100 * (float(r["Cd"]) / cd_best - 1) for r in sel], marker + "--", mfc="none",
-            label=f"{scheme}: vs Bouzidi at {best['cells_per_diameter']} cells")
+            label=f"{label}: vs Bouzidi TRT at {best['cells_per_diameter']} cells")
     for r, x in zip(sel, t):
         ax.annotate(f"{r['cells_per_diameter']}", (x, 100 * float(r["error"])), textcoords="offset points", xytext=(4, 4))
 ax.set_xscale("log")

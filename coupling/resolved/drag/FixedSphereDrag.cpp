@@ -30,6 +30,7 @@ DragResult runFixedSphereDrag(const DragCase& c) {
     m.nu = std::clamp(m.powerLawK * std::pow(U / D, c.n - 1.0), m.nuMin, m.nuMax);
   }
   m.les = c.les;
+  m.collision = c.collision;
   lbm::Box box({W, W, Lz}, {true, true, false}, true);
   auto fluid = lbm::makeFluid(m, box, lbm::Block({W, W, Lz}));
   fluid->setInletVelocity({0.0, 0.0, U});

@@ -9,6 +9,7 @@
 #include <vector>
 
 #include "coupling/resolved/momentum_exchange/MomentumExchange.h"
+#include "lbm/Fluid.h"
 
 namespace ballast::coupling {
 
@@ -21,6 +22,7 @@ struct DragCase {
   double maxVelocity = 0.08;      // lattice inlet speed cap (Mach 0.14)
   double targetNu = 0.1;          // preferred lattice viscosity (sets U at low Re)
   bool les = false;               // Smagorinsky (needed at Re ~ 1000)
+  lbm::CollisionKind collision = lbm::CollisionKind::TRT;
   SphereBoundary boundary = SphereBoundary::Bouzidi;
   double flowThroughs = 3.0;      // minimum run length in L / U
   double tolerance = 2e-3;        // relative change of the window-mean drag that counts as steady
