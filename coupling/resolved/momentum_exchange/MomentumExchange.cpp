@@ -1,5 +1,7 @@
 #include "coupling/resolved/momentum_exchange/MomentumExchange.h"
 
+#include "lbm/boundary/BounceBack.h"
+
 namespace ballast::coupling {
 
 std::vector<HydroLoad> exchangeMomentum(lbm::Fluid& fluid, const std::vector<LatticeSphere>& spheres,
@@ -7,7 +9,6 @@ std::vector<HydroLoad> exchangeMomentum(lbm::Fluid& fluid, const std::vector<Lat
   const auto& b = fluid.block();
   const lbm::LatticeInfo L = fluid.lattice();
   std::vector<HydroLoad> load(spheres.size());
-  const double rho0 = 1.0;
   for (const SphereLink& l : links) {
     const int q = l.q, o = L.opp[q];
     const Eigen::Vector3d c(L.c[q][0], L.c[q][1], L.c[q][2]);
@@ -16,17 +17,15 @@ std::vector<HydroLoad> exchangeMomentum(lbm::Fluid& fluid, const std::vector<Lat
     const LatticeSphere& s = spheres[std::size_t(l.sphere)];
     const Eigen::Vector3d xw = x + l.delta * c;
     const Eigen::Vector3d uw = surfaceVelocity(s, xw);
-    const double moving = 6.0 * L.w[q] * rho0 * c.dot(uw);
+    const double uwArray[3] = {uw.x(), uw.y(), uw.z()};
+    const double moving = lbm::movingWallTerm(L.w[q], L.c[q], uwArray);
     const double fq = fluid.population(q, l.cell);
-    double bounced = fq - moving;
-    if (scheme == SphereBoundary::Bouzidi) {
-      const double d = l.delta;
-      const std::size_t behind = l.cell - b.offset(L.c[q]);
-      if (d >= 0.5)
-        bounced = (fq + (2.0 * d - 1.0) * fluid.population(o, l.cell) - moving) / (2.0 * d);
-      else if (fluid.flags()[behind] == lbm::CellType::Fluid)
-        bounced = 2.0 * d * fq + (1.0 - 2.0 * d) * fluid.population(q, behind) - moving;
-    }
+    const bool interpolated = scheme == SphereBoundary::Bouzidi;
+    const std::size_t behind = l.cell - b.offset(L.c[q]);
+    const lbm::CellType tb = fluid.flags()[behind];
+    const bool behindFlows = interpolated && (tb == lbm::CellType::Fluid || tb == lbm::CellType::Ghost);
+    const double bounced = lbm::bouncedPopulation(interpolated, l.delta, fq, fluid.population(o, l.cell),
+                                                  behindFlows ? fluid.population(q, behind) : 0.0, behindFlows, moving);
     fluid.setPopulation(o, l.cell + b.offset(L.c[q]), bounced);
     const Eigen::Vector3d dF = fq * (c - uw) - bounced * (-c - uw);
     HydroLoad& h = load[std::size_t(l.sphere)];
