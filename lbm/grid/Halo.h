@@ -4,6 +4,7 @@
 // of the axes after it, so edges and corners arrive in two or three hops and no diagonal message
 // is needed. A single periodic block and an MPI decomposition run exactly this code.
 #include <cstddef>
+#include <type_traits>
 #include <vector>
 
 #include "lbm/grid/Block.h"
@@ -50,66 +51,60 @@ struct HaloBuffers {
   }
 };
 
-// Populations: only those that stream into the block cross a face, on the low side the ones with
-// c[axis] > 0 (they left the low neighbour's top plane), on the high side those with c[axis] < 0.
-// That covers what the kernel pulls and the second fluid cell an interpolated wall link reads.
-// The k-th crossing direction fills slot k of the plane buffer, in parallel over directions.
-template <class L, class T>
-void exchangePopulations(const Block& b, PlaneExchange& ex, PdfField<L, T>& f, HaloBuffers& buf) {
+// The exchange itself, for any set of per-cell arrays: along each linked axis, slot k's plane
+// leaves through the high face from array upward(axis, k) and through the low face from array
+// downward(axis, k); what arrives fills the ghosts of the same arrays. Slots run in parallel.
+template <class Upward, class Downward>
+void exchangePlanes(const Block& b, PlaneExchange& ex, HaloBuffers& buf, int slots, Upward upward, Downward downward) {
   for (int axis = 0; axis < 3; ++axis) {
     const bool low = ex.linked(axis, 0), high = ex.linked(axis, 1);
     if (!low && !high) continue;
     const std::size_t plane = planeCells(b, axis);
-    int up[L::Q], down[L::Q], nUp = 0, nDown = 0;  // directions crossing upwards / downwards
-    for (int q = 0; q < L::Q; ++q) {
-      if (L::c[q][axis] > 0) up[nUp++] = q;
-      if (L::c[q][axis] < 0) down[nDown++] = q;
-    }
-    buf.resize(low, high, std::size_t(nUp) * plane);
+    buf.resize(low, high, std::size_t(slots) * plane);
 #pragma omp parallel for schedule(static)
-    for (int k = 0; k < nUp; ++k) {
-      const T* u = f.direction(up[k]);
-      const T* d = f.direction(down[k]);
-      std::size_t m = std::size_t(k) * plane;
+    for (int k = 0; k < slots; ++k) {
+      const auto* u = upward(axis, k);
+      const auto* d = downward(axis, k);
+      std::size_t m = std::size_t(k) * plane;  // each lambda counts on from its own copy
       if (high) forEachGhost(b, axis, 0, [&, m](std::size_t, std::size_t s) mutable { buf.toHigh[m++] = double(u[s]); });
       if (low) forEachGhost(b, axis, 1, [&, m](std::size_t, std::size_t s) mutable { buf.toLow[m++] = double(d[s]); });
     }
     ex.exchange(axis, buf.toLow, buf.toHigh, buf.fromLow, buf.fromHigh);
 #pragma omp parallel for schedule(static)
-    for (int k = 0; k < nUp; ++k) {
-      T* u = f.direction(up[k]);
-      T* d = f.direction(down[k]);
-      std::size_t m = std::size_t(k) * plane;
-      if (low) forEachGhost(b, axis, 0, [&, m](std::size_t g, std::size_t) mutable { u[g] = T(buf.fromLow[m++]); });
-      if (high) forEachGhost(b, axis, 1, [&, m](std::size_t g, std::size_t) mutable { d[g] = T(buf.fromHigh[m++]); });
+    for (int k = 0; k < slots; ++k) {
+      auto* u = upward(axis, k);
+      auto* d = downward(axis, k);
+      using V = std::remove_pointer_t<decltype(u)>;
+      std::size_t m = std::size_t(k) * plane;  // each lambda counts on from its own copy
+      if (low) forEachGhost(b, axis, 0, [&, m](std::size_t g, std::size_t) mutable { u[g] = V(buf.fromLow[m++]); });
+      if (high) forEachGhost(b, axis, 1, [&, m](std::size_t g, std::size_t) mutable { d[g] = V(buf.fromHigh[m++]); });
     }
   }
+}
+
+// Populations: only those that stream into the block cross a face, on the low side the ones with
+// c[axis] > 0 (they left the low neighbour's top plane), on the high side those with c[axis] < 0.
+// That covers what the kernel pulls and the second fluid cell an interpolated wall link reads.
+template <class L, class T>
+void exchangePopulations(const Block& b, PlaneExchange& ex, PdfField<L, T>& f, HaloBuffers& buf) {
+  int up[3][L::Q], down[3][L::Q], crossing = 0;  // per axis, the k-th direction crossing up / down
+  for (int axis = 0; axis < 3; ++axis) {
+    int nUp = 0, nDown = 0;
+    for (int q = 0; q < L::Q; ++q) {
+      if (L::c[q][axis] > 0) up[axis][nUp++] = q;
+      if (L::c[q][axis] < 0) down[axis][nDown++] = q;
+    }
+    crossing = nUp;  // the same on every axis of a symmetric velocity set
+  }
+  exchangePlanes(b, ex, buf, crossing, [&](int axis, int k) { return f.direction(up[axis][k]); },
+                 [&](int axis, int k) { return f.direction(down[axis][k]); });
 }
 
 // Scalar fields (k-epsilon): every ghost value, from the whole opposite plane.
 inline void exchangeFields(const Block& b, PlaneExchange& ex, const std::vector<std::vector<double>*>& fields,
                            HaloBuffers& buf) {
-  for (int axis = 0; axis < 3; ++axis) {
-    const bool low = ex.linked(axis, 0), high = ex.linked(axis, 1);
-    if (!low && !high) continue;
-    const std::size_t plane = planeCells(b, axis);
-    buf.resize(low, high, fields.size() * plane);
-    for (std::size_t k = 0; k < fields.size(); ++k) {
-      const std::vector<double>& v = *fields[k];
-      std::size_t m = k * plane;
-      if (high) forEachGhost(b, axis, 0, [&, m](std::size_t, std::size_t s) mutable { buf.toHigh[m++] = v[s]; });
-      m = k * plane;
-      if (low) forEachGhost(b, axis, 1, [&, m](std::size_t, std::size_t s) mutable { buf.toLow[m++] = v[s]; });
-    }
-    ex.exchange(axis, buf.toLow, buf.toHigh, buf.fromLow, buf.fromHigh);
-    for (std::size_t k = 0; k < fields.size(); ++k) {
-      std::vector<double>& v = *fields[k];
-      std::size_t m = k * plane;
-      if (low) forEachGhost(b, axis, 0, [&, m](std::size_t g, std::size_t) mutable { v[g] = buf.fromLow[m++]; });
-      m = k * plane;
-      if (high) forEachGhost(b, axis, 1, [&, m](std::size_t g, std::size_t) mutable { v[g] = buf.fromHigh[m++]; });
-    }
-  }
+  auto field = [&](int, int k) { return fields[std::size_t(k)]->data(); };
+  exchangePlanes(b, ex, buf, int(fields.size()), field, field);
 }
 
 }  // namespace ballast::lbm
