@@ -52,6 +52,11 @@ find_package(VTK 9 CONFIG REQUIRED COMPONENTS IOXML CommonDataModel CommonCore
   PATHS /usr/lib/${CMAKE_LIBRARY_ARCHITECTURE}/cmake/paraview-5.11/vtk
         /usr/lib/x86_64-linux-gnu/cmake/paraview-5.11/vtk)
 
+# The stream-collide kernels never read errno nor floating-point exception flags: without them
+# sqrt and pow in the local relaxation are vectorised, and the branches of its Newton step become
+# selects (an operation that "could trap" may not be executed where the source did not execute
+# it). Used by lbm/ for the kernel instances and by tests/ for the kernel's own test.
+set(BALLAST_KERNEL_FLAGS -fno-math-errno -fno-trapping-math)
 add_subdirectory(lbm)
 add_subdirectory(dem)
 add_subdirectory(coupling)

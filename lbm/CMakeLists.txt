@@ -12,9 +12,15 @@ add_library(ballast_lbm STATIC
   instances/FluidD3Q27_float.cpp)
 target_include_directories(ballast_lbm PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(ballast_lbm PUBLIC OpenMP::OpenMP_CXX VTK::CommonDataModel VTK::CommonCore)
-# The kernels never read errno: without it, sqrt/pow in the local relaxation can be vectorised.
+# glibc's vector maths (the vectorised pow of lbm/rheology/PowerLawViscosity.h); in glibc's
+# libc6-dev, so no extra package.
+find_library(BALLAST_LIBMVEC mvec)
+if(BALLAST_LIBMVEC)
+  target_link_libraries(ballast_lbm PUBLIC ${BALLAST_LIBMVEC})
+endif()
+# BALLAST_KERNEL_FLAGS (top-level CMakeLists.txt): no errno, no trapping maths for the kernels.
 set_source_files_properties(instances/FluidD3Q19_double.cpp instances/FluidD3Q19_float.cpp
-  instances/FluidD3Q27_double.cpp instances/FluidD3Q27_float.cpp PROPERTIES COMPILE_OPTIONS -fno-math-errno)
+  instances/FluidD3Q27_double.cpp instances/FluidD3Q27_float.cpp PROPERTIES COMPILE_OPTIONS "${BALLAST_KERNEL_FLAGS}")
 
 # ballast_lbm_mpi: the MPI halo of a Cartesian decomposition (lbm/parallel/MpiPlaneExchange.h).
 # Built only where MPI is found; ballast_lbm itself never needs MPI.

@@ -135,7 +135,9 @@ class Fluid {
   virtual std::vector<double> saveState() const = 0;
   virtual void loadState(const std::vector<double>& state, std::int64_t steps) = 0;
 
-  // Bytes moved per fluid cell update (the roofline's denominator).
+  // Bytes crossing the memory bus per fluid cell update (the roofline's denominator): populations
+  // read, written and write-allocated (the kernel's stores are ordinary), the flag, the per-cell
+  // state and coupling fields.
   virtual double bytesPerCellUpdate() const = 0;
 };
 

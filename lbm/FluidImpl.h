@@ -69,7 +69,9 @@ class FluidImpl final : public Fluid {
       double rho = 1.0;
       std::array<double, 3> u{0.0, 0.0, 0.0};
       init(g, rho, u);
-      for (int q = 0; q < L::Q; ++q) src_(q, i) = dst_(q, i) = T(equilibrium<L>(q, rho, u[0], u[1], u[2]));
+      double feq[L::Q];
+      equilibria<L>(rho, u.data(), 1.0, feq);
+      for (int q = 0; q < L::Q; ++q) src_(q, i) = dst_(q, i) = T(feq[q]);
     }
     if constexpr (Relaxation::needsState) std::fill(shear_.begin(), shear_.end(), 0.0);
     if constexpr (withRans) rans_->initialize(meanSpeed());
@@ -118,11 +120,8 @@ class FluidImpl final : public Fluid {
     const Offsets<L> off(block_);
     double f[L::Q];
     for (int q = 0; q < L::Q; ++q) f[q] = dst_(q, i - off.d[q]);
-    double rho = 0.0, j[3] = {0.0, 0.0, 0.0};
-    for (int q = 0; q < L::Q; ++q) {
-      rho += f[q];
-      for (int a = 0; a < 3; ++a) j[a] += L::c[q][a] * f[q];
-    }
+    double rho, j[3];
+    moments<L>(f, rho, j);
     double F[3], uk[3];
     kernel_.forcing.velocityAndForce(i, rho, j, uk, F);
     const double ie = kernel_.forcing.invEps(i);
@@ -130,8 +129,8 @@ class FluidImpl final : public Fluid {
     s.rho = rho;
     for (int a = 0; a < 3; ++a) s.u[a] = uk[a];
     double feq[L::Q];
-    for (int q = 0; q < L::Q; ++q) feq[q] = equilibrium<L>(q, rho, s.u[0], s.u[1], s.u[2], ie);
     const double u[3] = {s.u[0], s.u[1], s.u[2]};
+    equilibria<L>(rho, u, ie, feq);
     const Sym3 Pi = withForcingCorrection(nonEquilibriumStress<L>(f, feq), u, F, ie);
     const double P = shearMeasure(Pi, rho) * ie;
     const double guess = Relaxation::needsState ? shear_[i] : 0.0;
@@ -223,7 +222,7 @@ class FluidImpl final : public Fluid {
   }
 
   double bytesPerCellUpdate() const override {
-    return 2.0 * L::Q * sizeof(T) + 1.0 + (Relaxation::needsState ? 16.0 : 0.0) +
+    return 3.0 * L::Q * sizeof(T) + 1.0 + (Relaxation::needsState ? 24.0 : 0.0) +
            (volumeAveraged ? 72.0 : 0.0) + (withRans ? 48.0 : 0.0);
   }
 

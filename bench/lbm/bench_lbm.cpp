@@ -14,13 +14,12 @@
 //   reads the line (write-allocate), so the ordinary-store copy c[i] = a[i] moves 24 B per element
 //   (8 read a + 8 read c for the allocate + 8 written c) and triad a = b + s c moves 32 B. STREAM's
 //   own convention (16 B and 24 B) is printed too. Non-temporal stores bypass the allocate, so the
-//   streaming-store copy moves 16 B and triad 24 B.
-//   The roofline bandwidth is the best copy (1 read stream : 1 write stream, the same ratio as a
-//   two-lattice LBM step) of the two store kinds, counted in actual bytes. The kernel's bytes are
-//   Fluid::bytesPerCellUpdate() = 2 Q sizeof(T) + 1 (+16 with a shear-rate state): the minimum
-//   traffic, without write-allocate. A kernel with ordinary stores really moves Q sizeof(T) more per
-//   cell and so can reach at most (2Q s + 1) / (3Q s + 1) ~ 67 % of this roofline; a kernel with
-//   non-temporal stores can reach 100 %.
+//   streaming-store copy moves 16 B and triad 24 B (printed to show that they are slower here).
+//   The kernel uses ordinary stores, so its roofline bandwidth is the ordinary-store copy (1 read
+//   stream : 1 write stream, the same ratio as a two-lattice LBM step) in actual bytes, and its
+//   bytes are Fluid::bytesPerCellUpdate() = 3 Q sizeof(T) + 1 (read, write-allocate, write, flag;
+//   +24 B with a shear-rate state). The ratio is the same as STREAM's copy against the 2 Q sizeof(T)
+//   + 1 B that a kernel without write-allocate (AA pattern, streaming stores) would move.
 #include <immintrin.h>
 #include <omp.h>
 
@@ -62,6 +61,7 @@ struct Options {
   std::vector<int> sweepSizes{64, 96, 128, 192, 256};
   double minSeconds = 0.4;  // per timed repetition
   int reps = 3;
+  std::string peer;  // bench/peer/run_rrze.sh (or another runner printing "MLUPS=")
 };
 
 std::vector<int> parseList(const char* s) {
@@ -76,9 +76,12 @@ void usage() {
   std::puts(
       "bench_lbm [--quick] [--json FILE] [--size N] [--threads 1,2] [--sweep 64,128,...]\n"
       "          [--filter TEXT] [--reps R] [--seconds S] [--no-stream] [--no-models] [--no-sweep]\n"
+      "          [--peer bench/peer/run_rrze.sh]\n"
       "  MLUPS/cpu: updates per CPU-second per thread (std::clock), less sensitive to other load\n"
       "  --quick    64^3 box, 32..64^3 sweep, smaller arrays and fewer repetitions (CI smoke test)\n"
-      "  --filter   only models whose description contains TEXT, e.g. \"D3Q19 TRT double, Newtonian\"");
+      "  --filter   only models whose description contains TEXT, e.g. \"D3Q19 TRT double, Newtonian\"\n"
+      "  --peer     after each thread count of TRT D3Q19 double, run this peer runner on the same box\n"
+      "             (SIZE, THREADS, REPS in its environment) and print ours / peer");
 }
 
 // ---------------------------------------------------------------- (a) memory bandwidth
@@ -118,7 +121,7 @@ struct StreamResult {
   double triadGBs() const { return 32.0 * n() / triad / 1e9; }
   double triadSTREAM() const { return 24.0 * n() / triad / 1e9; }
   double triadNTGBs() const { return 24.0 * n() / triadNT / 1e9; }
-  double roofline() const { return std::max(copyGBs(), copyNTGBs()); }
+  double roofline() const { return copyGBs(); }  // the kernel stores ordinarily
   double n() const { return double(arrayBytes / sizeof(double)); }
 };
 
@@ -271,6 +274,24 @@ double periodicCopySeconds(int n) {
   return best;
 }
 
+// The peer's MLUPS on an n^3 box with the given threads: runs the runner script, which prints a
+// line "... MLUPS=X" (bench/peer/run_rrze.sh: RRZE lbm-benchmark-kernels aa-vec-soa, D3Q19 TRT).
+double peerMlups(const std::string& runner, int n, int threads, int reps) {
+  const std::string cmd = "SIZE=" + std::to_string(n) + " THREADS=" + std::to_string(threads) +
+                          " REPS=" + std::to_string(reps) + " " + runner + " 2>&1";
+  FILE* p = popen(cmd.c_str(), "r");
+  if (!p) return 0.0;
+  char line[512];
+  double mlups = 0.0;
+  while (std::fgets(line, sizeof line, p)) {
+    if (line[0] == '#') continue;
+    if (const char* m = std::strstr(line, "MLUPS=")) mlups = std::atof(m + 6);
+    else std::fputs(line, stdout);  // the runner's errors
+  }
+  pclose(p);
+  return mlups;
+}
+
 const char* collisionName(CollisionKind c) {
   return c == CollisionKind::BGK ? "BGK" : c == CollisionKind::TRT ? "TRT" : "Regularized";
 }
@@ -304,6 +325,7 @@ int main(int argc, char** argv) {
     else if (a == "--no-stream") o.stream = false;
     else if (a == "--no-models") o.models = false;
     else if (a == "--no-sweep") o.sweep = false;
+    else if (a == "--peer") o.peer = next();
     else {
       usage();
       return a == "--help" || a == "-h" ? 0 : 2;
@@ -317,8 +339,8 @@ int main(int argc, char** argv) {
   out["load_average_at_start"] = {load[0], load[1], load[2]};
   out["convention"] =
       "bandwidth = actual bus bytes (ordinary-store copy 24 B/elem incl. write-allocate, streaming-store copy 16 "
-      "B/elem); roofline bandwidth = best copy; roofline MLUPS = roofline bandwidth / bytesPerCellUpdate() "
-      "(2 Q sizeof(T) + 1 [+16 shear state], no write-allocate)";
+      "B/elem); roofline bandwidth = ordinary-store copy; roofline MLUPS = roofline bandwidth / bytesPerCellUpdate() "
+      "(3 Q sizeof(T) + 1 [+24 shear state]: read, write-allocate, write, flag)";
 
   // (a) bandwidth, per thread count.
   std::vector<StreamResult> bw;
@@ -344,7 +366,7 @@ int main(int argc, char** argv) {
                                   {"roofline_GBs", r.roofline()}});
     }
     std::printf("(STREAM: 16/24 B per element as STREAM counts; +WA: 24/32 B, the write-allocate read counted;\n"
-                " NT: streaming stores, no write-allocate. roofline = max(copy +WA, copy NT).)\n\n");
+                " NT: streaming stores, no write-allocate. roofline = copy +WA: the kernel stores ordinarily.)\n\n");
   }
   auto roofFor = [&](int threads) {
     for (const auto& r : bw)
@@ -382,7 +404,18 @@ int main(int argc, char** argv) {
           for (bool nn : {false, true}) {
             const FluidModel m = modelFor({lat, coll, prec, nn});
             if (!o.filter.empty() && m.describe().find(o.filter) == std::string::npos) continue;
-            for (int t : o.threads) report(runModel(m, o.size, t, o), "models");
+            for (int t : o.threads) {
+              const RunResult r = runModel(m, o.size, t, o);
+              report(r, "models");
+              const bool peerKernel = lat == LatticeKind::D3Q19 && coll == CollisionKind::TRT &&
+                                      prec == Precision::Double && !nn;
+              if (o.peer.empty() || !peerKernel) continue;
+              const double peer = peerMlups(o.peer, o.size, t, o.reps);
+              std::printf("%-58s %4d^3 %2d | %8.1f |  ours / peer = %.2f\n", "peer: RRZE aa-vec-soa D3Q19 TRT double",
+                          o.size, t, peer, peer > 0 ? r.mlups / peer : 0.0);
+              out["peer"].push_back({{"runner", o.peer}, {"n", o.size}, {"threads", t}, {"MLUPS", peer},
+                                     {"ours_MLUPS", r.mlups}, {"ours_over_peer", peer > 0 ? r.mlups / peer : 0.0}});
+            }
           }
     (void)collisionName;
     std::printf("\n");
@@ -395,10 +428,6 @@ int main(int argc, char** argv) {
     std::printf(header, "model", "box", "th", "MLUPS", "MLUPS/cpu", "B/cell", "roof", "of roof");
     for (int n : o.sweepSizes)
       for (int t : o.threads) report(runModel(m, n, t, o), "sweep");
-    std::printf("-- the same at %d^3 with ordinary stores (BALLAST_LBM_NO_NT=1: no streaming stores) --\n", o.size);
-    setenv("BALLAST_LBM_NO_NT", "1", 1);
-    for (int t : o.threads) report(runModel(m, o.size, t, o), "ordinary_stores");
-    unsetenv("BALLAST_LBM_NO_NT");
     const double tp = periodicCopySeconds(o.size);
     std::printf("periodic halo (lbm/grid/Halo.h, PeriodicSelf), D3Q19 double %d^3: %.2f ms per step\n\n",
                 o.size, tp * 1e3);

@@ -33,7 +33,7 @@ HEIGHT = 30.0         # m
 DIAMETER = 0.3        # m
 STONE = 0.075         # m
 CROSSING = 5          # D3Q19 populations crossing a face
-BYTES_CELL = 2 * 19 * 8 + 1 + 16  # two lattices + flag + shear-rate state (Fluid::bytesPerCellUpdate)
+BYTES_CELL = 2 * 19 * 8 + 1 + 16  # two lattices + flag + shear state, without write-allocate (assumed avoided on the node)
 
 
 def grid(cpd):

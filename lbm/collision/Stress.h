@@ -3,6 +3,8 @@
 // Pi = sum_q c_q c_q (f_q - f_eq_q), and its Guo-forcing correction (Krueger et al. 2017, Sec. 6.5).
 #include <cmath>
 
+#include "lbm/lattice/Lattice.h"
+
 namespace ballast::lbm {
 
 struct Sym3 {
@@ -12,15 +14,23 @@ struct Sym3 {
 
 template <class L>
 inline Sym3 nonEquilibriumStress(const double f[], const double feq[]) {
-  Sym3 P;
+  // Opposite directions have the same c c: each pair adds its summed non-equilibrium once, and
+  // only to the components where c_q c_q is not zero (the rest population adds nothing).
+  Sum xx, yy, zz, xy, xz, yz;
 #pragma GCC unroll 32
   for (int q = 0; q < L::Q; ++q) {
-    const double d = f[q] - feq[q];
+    const int o = L::opp[q];
+    if (o <= q) continue;
+    const double d = (f[q] - feq[q]) + (f[o] - feq[o]);
     const int cx = L::c[q][0], cy = L::c[q][1], cz = L::c[q][2];
-    P.xx += cx * cx * d; P.yy += cy * cy * d; P.zz += cz * cz * d;
-    P.xy += cx * cy * d; P.xz += cx * cz * d; P.yz += cy * cz * d;
+    if (cx != 0) xx.add(d);
+    if (cy != 0) yy.add(d);
+    if (cz != 0) zz.add(d);
+    if (cx * cy != 0) xy.add(cx * cy == 1 ? d : -d);
+    if (cx * cz != 0) xz.add(cx * cz == 1 ? d : -d);
+    if (cy * cz != 0) yz.add(cy * cz == 1 ? d : -d);
   }
-  return P;
+  return {xx.value(), yy.value(), zz.value(), xy.value(), xz.value(), yz.value()};
 }
 
 // Adds (F u + u F)/2 (over eps in the volume-averaged fluid): with Guo forcing this is the part

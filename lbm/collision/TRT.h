@@ -12,21 +12,31 @@ struct TRT {
   static constexpr bool needsStress = false;
   double magic = 3.0 / 16.0;
 
+  // S: the Guo source per direction, or null without a body force. Works on opposite pairs: the
+  // even part (f_q + f_opp)/2 relaxes with tau+, the odd part (f_q - f_opp)/2 with tau-.
   void collide(double f[], const double feq[], const double S[], double tau, const Sym3&) const {
     const double wp = 1.0 / tau;
     const double wm = 1.0 / (0.5 + magic / (tau - 0.5));
     const double kp = 1.0 - 0.5 * wp, km = 1.0 - 0.5 * wm;
-    double out[L::Q];
 #pragma GCC unroll 32
     for (int q = 0; q < L::Q; ++q) {
       const int o = L::opp[q];
-      const double fp = 0.5 * (f[q] + f[o]), fm = 0.5 * (f[q] - f[o]);
-      const double ep = 0.5 * (feq[q] + feq[o]), em = 0.5 * (feq[q] - feq[o]);
-      const double sp = 0.5 * (S[q] + S[o]), sm = 0.5 * (S[q] - S[o]);
-      out[q] = f[q] - wp * (fp - ep) - wm * (fm - em) + kp * sp + km * sm;
+      if (o < q) continue;
+      if (o == q) {  // the rest population is even
+        double d = -wp * (f[q] - feq[q]);
+        if (S) d += kp * S[q];
+        f[q] += d;
+        continue;
+      }
+      double dp = -wp * 0.5 * ((f[q] + f[o]) - (feq[q] + feq[o]));
+      double dm = -wm * 0.5 * ((f[q] - f[o]) - (feq[q] - feq[o]));
+      if (S) {
+        dp += kp * 0.5 * (S[q] + S[o]);
+        dm += km * 0.5 * (S[q] - S[o]);
+      }
+      f[q] += dp + dm;
+      f[o] += dp - dm;
     }
-#pragma GCC unroll 32
-    for (int q = 0; q < L::Q; ++q) f[q] = out[q];
   }
 };
 

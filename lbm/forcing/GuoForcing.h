@@ -3,6 +3,8 @@
 // collision adds (1 - omega/2) S_q with S_q = w_q [ (c_q - u)/cs2 + (c_q.u) c_q / cs2^2 ] . F.
 #include <cstddef>
 
+#include "lbm/lattice/Lattice.h"
+
 namespace ballast::lbm {
 
 // Each policy gives, for cell i with density rho and momentum j (sum c f), the velocity u the
@@ -71,12 +73,24 @@ struct VolumeAveragedForce {
   double massSource(std::size_t i) const { return mass[i]; }
 };
 
+// S_q = w_q [3 c_q.F + (9 (c_q.u)(c_q.F) - 3 u.F) / eps] for every q, filled pairwise: the
+// bracket's second part is even in c_q, the first odd.
 template <class L>
-inline double guoSource(int q, const double u[3], const double F[3], double invEps = 1.0) {
-  const double cu = L::c[q][0] * u[0] + L::c[q][1] * u[1] + L::c[q][2] * u[2];
-  double s = 0.0;
-  for (int a = 0; a < 3; ++a) s += (3.0 * L::c[q][a] + invEps * (9.0 * cu * L::c[q][a] - 3.0 * u[a])) * F[a];
-  return L::w[q] * s;
+inline void guoSources(const double u[3], const double F[3], double invEps, double S[]) {
+  const double uF = u[0] * F[0] + u[1] * F[1] + u[2] * F[2];
+#pragma GCC unroll 32
+  for (int q = 0; q < L::Q; ++q) {
+    const int o = L::opp[q];
+    if (o < q) continue;
+    if (o == q) {
+      S[q] = L::w[q] * invEps * -3.0 * uF;
+      continue;
+    }
+    const double cF = cDot<L>(q, F);
+    const double even = L::w[q] * invEps * (9.0 * cDot<L>(q, u) * cF - 3.0 * uF), odd = L::w[q] * 3.0 * cF;
+    S[q] = even + odd;
+    S[o] = even - odd;
+  }
 }
 
 }  // namespace ballast::lbm

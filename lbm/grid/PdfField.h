@@ -14,6 +14,8 @@
 #include <new>
 #include <vector>
 
+#include <sys/mman.h>
+
 #include "lbm/grid/Block.h"
 
 namespace ballast::lbm {
@@ -24,8 +26,17 @@ struct AlignedAllocator {
   AlignedAllocator() = default;
   template <class U>
   AlignedAllocator(const AlignedAllocator<U>&) {}
-  T* allocate(std::size_t n) { return static_cast<T*>(::operator new(n * sizeof(T), std::align_val_t(64))); }
-  void deallocate(T* p, std::size_t) { ::operator delete(p, std::align_val_t(64)); }
+  T* allocate(std::size_t n) {
+    const std::size_t bytes = n * sizeof(T);
+    if (bytes < hugeThreshold) return static_cast<T*>(::operator new(bytes, std::align_val_t(64)));
+    void* p = ::operator new(bytes, std::align_val_t(hugePage));
+    madvise(p, (bytes + hugePage - 1) / hugePage * hugePage, MADV_HUGEPAGE);
+    return static_cast<T*>(p);
+  }
+  void deallocate(T* p, std::size_t n) {
+    ::operator delete(p, std::align_val_t(n * sizeof(T) < hugeThreshold ? 64 : hugePage));
+  }
+  static constexpr std::size_t hugePage = std::size_t(2) << 20, hugeThreshold = std::size_t(8) << 20;
   bool operator==(const AlignedAllocator&) const { return true; }
 };
 

@@ -11,6 +11,8 @@
 // in (0, 2P]. Newtonian + Smagorinsky is the quadratic of Hou et al. (1996), solved in closed
 // form; a power law is solved by safeguarded Newton started from the previous step's shear rate.
 // A RANS eddy viscosity (k-epsilon) is a given per-cell nu_t: it shifts h(g) by 3 nu_t g.
+// Where the root lies on the capped or floored branch of the power law (a slow pipe's core sits at
+// the cap), nu is a constant there and h(g) = 0 is that same quadratic: closed form, no pow.
 #include <algorithm>
 #include <cmath>
 #include <cstddef>
@@ -27,7 +29,9 @@ struct Relaxed {
   double gammaDot;  // local shear rate (lattice units)
 };
 
-template <class Viscosity, class Turbulence>
+// VectorIterations: the Newton steps the kernel's vectorised loop takes (attempt()); from the last
+// step's shear rate Newton needs 2-4.
+template <class Viscosity, class Turbulence, int VectorIterations = 4>
 struct LocalRelaxation {
   using TurbulenceModel = Turbulence;
   Viscosity viscosity;
@@ -51,36 +55,91 @@ struct LocalRelaxation {
       const double tau = tauAt(0.0, i);  // Newtonian + a given nu_t: tau known, g = P / tau
       return {tau, P / tau};
     } else if constexpr (!Viscosity::shearDependent) {
-      // tau^2 - tau0 tau - 3 Cs^2 P = 0  (Hou et al. 1996)
-      const double tau0 = 0.5 + 3.0 * viscosity.nu0;
-      const double tau = 0.5 * (tau0 + std::sqrt(tau0 * tau0 + 12.0 * turbulence.c2() * P));
-      return {tau, P / tau};
+      return onConstantBranch(viscosity.nu0, P, i);  // Newtonian + Smagorinsky: Hou et al. (1996)
     } else {
-      if (!(P > 0.0)) return {tauAt(0.0, i), 0.0};
-      const double g = shearRate(P, guess, i);
-      return {tauAt(g, i), g};
+      const Branch b = branch(P, i);
+      if (b.constant) return onConstantBranch(b.nu, b.P, i);
+      double g = start(b.P, guess), lo = viscosity.gLow, hi = std::min(viscosity.gHigh, 2.0 * b.P);
+      for (int it = 0; it < maxIterations && !newtonStep(b.P, g, lo, hi, i);) ++it;
+      return {b.P / g, g};  // h(g) = g tau - P = 0
     }
   }
 
-  // Root of h(g) = g (1/2 + 3 nu(g) + 3 nu_t(g)) - P, bracketed in [lo, hi] = [0, 2P].
-  double shearRate(double P, double guess, std::size_t i) const {
-    double lo = 0.0, hi = 2.0 * P;
-    double g = (guess > lo && guess < hi) ? guess : 0.5 * hi;
-    for (int it = 0; it < maxIterations; ++it) {
-      const auto v = viscosity.withSlope(g);  // one pow per iteration
-      const double nuT = turbulence.eddyViscosity(g, i);
-      const double h = g * (0.5 + 3.0 * (v.nu + nuT)) - P;
-      if (h == 0.0) return g;
-      if (h > 0.0) hi = g; else lo = g;
-      const double slope = 0.5 + 3.0 * (v.slope + turbulence.stressSlope(g, i));
-      double next = g - h / slope;
-      // Newton left the bracket: bisect. The bracket is closed: a Newton step that lands on the
-      // root, or rounds back onto g (= lo or hi), must count as converged, not be bisected away.
-      if (!(next >= lo && next <= hi)) next = 0.5 * (lo + hi);
-      if (std::abs(next - g) <= tolerance * next) return next;
-      g = next;
+  // The same as solve() without branches, for the kernel's vectorised loop: on the power-law
+  // branch at most VectorIterations Newton steps from the guess (each state frozen once it has
+  // converged, so a settled cell gets exactly solve()'s iterates). `settled` is false where they
+  // did not converge: the kernel then calls solve() for that cell.
+  struct Attempt {
+    Relaxed r;
+    bool settled;
+  };
+  Attempt attempt(double P, double guess, std::size_t i) const {
+    if constexpr (!Viscosity::shearDependent) {
+      return {solve(P, guess, i), true};
+    } else {
+      const Branch b = branch(P, i);
+      double g = start(b.P, guess), lo = viscosity.gLow, hi = std::min(viscosity.gHigh, 2.0 * b.P);
+      bool done = false;
+#pragma GCC unroll 8
+      for (int it = 0; it < VectorIterations; ++it) {
+        double gn = g, lon = lo, hin = hi;
+        const bool converged = newtonStep(b.P, gn, lon, hin, i);
+        g = done ? g : gn, lo = done ? lo : lon, hi = done ? hi : hin;
+        done = done || converged;
+      }
+      const Relaxed c = onConstantBranch(b.nu, b.P, i);
+      const double gammaDot = b.constant ? c.gammaDot : g, tau = b.constant ? c.tau : b.P / g;
+      return {{tau, gammaDot}, b.constant || done};
     }
-    return g;
+  }
+
+  // Where the root of h lies. h is increasing, so it is on the constant branch below gLow when
+  // h(gLow) >= 0, on the one above gHigh when h(gHigh) <= 0, else on the power law between them.
+  struct Branch {
+    double P;       // the stress measure, 0 for none (or a NaN one): zero shear
+    bool constant;  // on a constant branch, of viscosity nu
+    double nu;
+  };
+  Branch branch(double P, std::size_t i) const {
+    P = P > 0.0 ? P : 0.0;
+    const auto& v = viscosity;
+    const bool below = v.gLow * (0.5 + 3.0 * (v.nuBelow + turbulence.eddyViscosity(v.gLow, i))) >= P;
+    const bool above = v.gHigh * (0.5 + 3.0 * (v.nuAbove + turbulence.eddyViscosity(v.gHigh, i))) <= P;
+    return {P, below || above, below ? v.nuBelow : v.nuAbove};
+  }
+
+  // The root of g (1/2 + 3 nu + 3 nu_t(g)) = P for a constant nu, with nu_t = c2 g + nu_t(0):
+  // a g^2 + b g = P, g = 2 P / (b + sqrt(b^2 + 4 a P)) (the form without cancellation).
+  Relaxed onConstantBranch(double nu, double P, std::size_t i) const {
+    const double a = 3.0 * turbulence.c2(), b = 0.5 + 3.0 * (nu + turbulence.eddyViscosity(0.0, i));
+    const double g = 2.0 * P / (b + std::sqrt(b * b + 4.0 * a * P));
+    return {b + a * g, g};
+  }
+
+  // Newton on the power-law branch starts from the last step's shear rate when it lies in the
+  // bracket [gLow, min(gHigh, 2P)] (tau >= 1/2 bounds g by 2P), else from the bracket's middle.
+  double start(double P, double guess) const {
+    const double lo = viscosity.gLow, hi = std::min(viscosity.gHigh, 2.0 * P);
+    return (guess > lo && guess < hi) ? guess : 0.5 * (lo + hi);
+  }
+
+  // One safeguarded Newton step for h(g) = g (1/2 + 3 nu(g) + 3 nu_t(g)) - P on the power-law
+  // branch: narrows the bracket [lo, hi] around the root, moves g, says whether it converged.
+  // Written without branches (one pow) so that the kernel's loop vectorises it.
+  bool newtonStep(double P, double& g, double& lo, double& hi, std::size_t i) const {
+    const auto v = viscosity.onPowerLaw(g);
+    const double h = g * (0.5 + 3.0 * (v.nu + turbulence.eddyViscosity(g, i))) - P;
+    lo = h < 0.0 ? g : lo;
+    hi = h > 0.0 ? g : hi;
+    const double slope = 0.5 + 3.0 * (v.slope + turbulence.stressSlope(g, i));
+    double next = g - h / slope;
+    // Newton left the bracket: bisect. The bracket is closed: a Newton step that lands on the
+    // root (h = 0 gives next = g), or rounds back onto g (= lo or hi), must count as converged,
+    // not be bisected away.
+    next = (next >= lo && next <= hi) ? next : 0.5 * (lo + hi);
+    const bool converged = std::abs(next - g) <= tolerance * next;
+    g = next;
+    return converged;
   }
 
   static constexpr int maxIterations = 60;

@@ -7,10 +7,6 @@ struct NewtonianViscosity {
   static constexpr bool shearDependent = false;
   double nu0 = 1.0 / 6.0;
   double nu(double /*gammaDot*/) const { return nu0; }
-  struct WithSlope {
-    double nu, slope;  // nu and d(gammaDot * nu)/d gammaDot
-  };
-  WithSlope withSlope(double /*gammaDot*/) const { return {nu0, nu0}; }
 };
 
 }  // namespace ballast::lbm

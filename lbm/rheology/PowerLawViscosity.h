@@ -7,6 +7,12 @@
 #include <algorithm>
 #include <cmath>
 
+// glibc's vector maths library (libmvec) has pow for SSE to AVX-512; declaring that lets GCC
+// vectorise the power law in the stream-collide loop (ballast_lbm links libmvec).
+#if defined(__GLIBC__) && defined(__GNUC__) && !defined(__clang__) && defined(__x86_64__)
+extern "C" double pow(double, double) noexcept __attribute__((simd("notinbranch")));
+#endif
+
 namespace ballast::lbm {
 
 struct PowerLawViscosity {
@@ -15,6 +21,16 @@ struct PowerLawViscosity {
   double n = 1.0;      // flow index
   double nuMin = 0.0;  // floor (lattice units)
   double nuMax = 0.0;  // cap (lattice units)
+  // Outside [gLow, gHigh] nu is constant: nuBelow below, nuAbove above (for n < 1 the cap, then
+  // the floor; for n > 1 the other way round; for n = 1 one constant).
+  double gLow = 1.0, gHigh = 1.0, nuBelow = 0.0, nuAbove = 0.0;
+
+  PowerLawViscosity() = default;
+  PowerLawViscosity(double k_, double n_, double nuMin_, double nuMax_) : k(k_), n(n_), nuMin(nuMin_), nuMax(nuMax_) {
+    if (n < 1.0) gLow = gammaCap(), gHigh = gammaFloor(), nuBelow = nuMax, nuAbove = nuMin;
+    if (n > 1.0) gLow = gammaFloor(), gHigh = gammaCap(), nuBelow = nuMin, nuAbove = nuMax;
+    if (n == 1.0) nuBelow = nuAbove = std::clamp(k, nuMin, nuMax);
+  }
 
   // Shear rates at which the cap and the floor take over.
   double gammaCap() const { return std::pow(nuMax / k, 1.0 / (n - 1.0)); }
@@ -31,15 +47,13 @@ struct PowerLawViscosity {
     const double gp = std::pow(sigma / k, 1.0 / n);  // the power-law branch's shear rate
     return std::clamp(k * std::pow(gp, n - 1.0), nuMin, nuMax);
   }
-  // nu(g) and d(g * nu(g))/dg (nu in the clamped ranges, n k g^(n-1) in between), one pow.
+  // nu = k g^(n-1) and the slope of the stress d(g nu)/dg = n nu, on the power-law branch itself
+  // (gLow <= g <= gHigh), so without the clamps' branches: one pow.
   struct WithSlope {
     double nu, slope;
   };
-  WithSlope withSlope(double g) const {
-    if (g <= 0.0) return {nu(g), nu(g)};
+  WithSlope onPowerLaw(double g) const {
     const double raw = k * std::pow(g, n - 1.0);
-    if (raw >= nuMax) return {nuMax, nuMax};
-    if (raw <= nuMin) return {nuMin, nuMin};
     return {raw, n * raw};
   }
 };

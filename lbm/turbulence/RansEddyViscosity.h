@@ -17,6 +17,7 @@ struct RansEddyViscosity {
 
   double eddyViscosity(double /*g*/, std::size_t i) const { return nuT[i]; }
   double stressSlope(double /*g*/, std::size_t i) const { return nuT[i]; }
+  static constexpr double c2() { return 0.0; }
   // u: the kernel's velocity, invEps: 1 / void fraction (interstitial = u invEps), tau: relaxation.
   void observe(std::size_t i, const double* u, double invEps, double g, double tau) const {
     for (int a = 0; a < 3; ++a) velocity[a][i] = u[a] * invEps;

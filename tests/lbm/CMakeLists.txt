@@ -5,7 +5,10 @@ ballast_test(lbm_tests LABEL unit LIBS ballast_lbm SOURCES
   test_power_law_pipe.cpp
   test_mass_conservation.cpp
   test_tgv1600.cpp
+  kernel/test_stream_collide.cpp
   turbulence/test_k_epsilon.cpp)
+# Compiled as the kernels are (lbm/CMakeLists.txt), so the test sees the vectorised loop.
+set_source_files_properties(kernel/test_stream_collide.cpp PROPERTIES COMPILE_OPTIONS "${BALLAST_KERNEL_FLAGS}")
 
 # Driver for the long validation runs in cases/validation/ (results in docs/validation.md).
 add_executable(lbm_validation validation_main.cpp)

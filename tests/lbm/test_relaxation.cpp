@@ -38,3 +38,35 @@ TEST(PowerLawViscosity, ViscosityAtStressInvertsTheStressLaw) {
   }
   EXPECT_EQ(v.nuAtStress(0.0), v.nuMax);
 }
+
+// Reference: the clamped power law itself. On every branch (cap, power law, floor, for a
+// shear-thinning, a shear-thickening and a Newtonian flow index) the solved pair must satisfy
+// both the implicit relation g tau = P and tau = 1/2 + 3 (nu(g) + Cs^2 g), to the solver's
+// tolerance (1e-12 relative, times a margin). The branch test must put the cell where the root
+// is, and the kernel's fixed-step attempt, started from a guess 1e-3 off (a step's change), must
+// settle and give solve()'s own result from that guess exactly (the same iterates).
+TEST(LocalRelaxation, EveryBranchMatchesTheViscosityLaw) {
+  for (double n : {0.22, 1.5, 1.0}) {
+    LocalRelaxation<PowerLawViscosity, Smagorinsky> r{{0.05, n, 1e-3, 0.5}, {0.17}};
+    const PowerLawViscosity& v = r.viscosity;
+    int below = 0, between = 0, above = 0;
+    for (double P = 1e-8; P < 1e5; P *= 1.7) {
+      const Relaxed s = r.solve(P, 0.0);
+      const double tauLaw = 0.5 + 3.0 * (v.nu(s.gammaDot) + 0.17 * 0.17 * s.gammaDot);
+      EXPECT_NEAR(s.gammaDot * s.tau, P, 1e-11 * P) << "n=" << n << " P=" << P;
+      EXPECT_NEAR(s.tau, tauLaw, 1e-11 * tauLaw) << "n=" << n << " P=" << P;
+      const bool onPowerLaw = s.gammaDot > v.gLow * (1 + 1e-9) && s.gammaDot < v.gHigh * (1 - 1e-9);
+      EXPECT_EQ(r.branch(P, 0).constant, !onPowerLaw) << "n=" << n << " P=" << P;
+      const double guess = s.gammaDot * (1.0 + 1e-3);
+      const auto a = r.attempt(P, guess, 0);
+      EXPECT_TRUE(a.settled) << "n=" << n << " P=" << P;
+      EXPECT_EQ(a.r.gammaDot, r.solve(P, guess).gammaDot) << "n=" << n << " P=" << P;
+      below += s.gammaDot < v.gLow, above += s.gammaDot > v.gHigh, between += onPowerLaw;
+    }
+    EXPECT_GT(below, 3) << n;
+    EXPECT_GT(above, 3) << n;
+    if (n != 1.0) {
+      EXPECT_GT(between, 3) << n;
+    }
+  }
+}
