@@ -12,9 +12,10 @@ The time per step is performance.stepping_time_s / steps_this_run from each run'
 Scenes (physical units, as case files):
   unresolved: the default scene's pipe (D 0.3 m, 0.6 m section, 15 mm cells, slurry, power law +
               LES, regularized), 30 mm stones, inlet 0.3 m/s;
-  resolved:   a 0.1 m pipe, 0.12 m section, 2.5 mm cells, 20 mm stones at 8 cells per
+  resolved:   a 0.1 m pipe, 0.24 m section, 2.5 mm cells, 20 mm stones at 8 cells per
               diameter, Newtonian 1 Pa s (the cross-check scene's fluid), TRT, Bouzidi spheres,
-              inlet 0.05 m/s.
+              inlet 0.005 m/s (faster, the pressure that drives 1 Pa s through the bed
+              leaves the lattice's density range at the inlet).
 Usage: python3 bench/coupling/coupling_cost.py [--steps N] [--out DIR] [--csv FILE] [--threads T]
 Run on an otherwise idle machine after the Release build. Writes the CSV (default
 docs/performance/coupling_cost.csv) and prints a Markdown table.
@@ -76,7 +77,7 @@ drag = "schiller_naumann"
 """,
     },
     "resolved": {
-        "pipe_d": 0.1, "height": 0.12, "stone_d": 0.02, "rho_s": 2650.0, "screen": 0.02,
+        "pipe_d": 0.1, "height": 0.24, "stone_d": 0.02, "rho_s": 2650.0, "screen": 0.02,
         "case": """
 [run]
 name = "coupling-cost-resolved"
@@ -85,7 +86,7 @@ end_time_s = {end}
 [lattice]
 collision = "trt"
 dx_m = 0.0025
-target_mach = 0.1
+dt_s = 0.0029                    # s: tau 1.76 (target_mach at this slow inlet would give tau 13)
 
 [fluid]
 density_kg_m3 = 1100.0
@@ -95,12 +96,12 @@ viscosity_Pa_s = 1.0
 [domain]
 shape = "pipe"
 pipe_diameter_m = 0.1
-height_m = 0.12
+height_m = 0.24
 wall = "bouzidi"
 
 [inlet]
 law = "constant"
-velocity_m_s = 0.05
+velocity_m_s = 0.005
 """,
         "coupling": """
 [coupling]
@@ -150,8 +151,10 @@ def run(route, cv, steps, out_dir, env):
     s = json.loads((run_dir / "summary.json").read_text())
     perf = s["performance"]
     stones = s.get("derived", {}).get("stones", {})
-    n = stones.get("count", stones.get("inserted_count", 0)) if cv > 0 else 0
-    return perf["stepping_time_s"] / perf["steps_this_run"], perf["steps_this_run"], n, perf["mlups"]
+    d = scene["stone_d"]
+    n = round(stones["inserted_mass_kg"] / (scene["rho_s"] * math.pi * d ** 3 / 6)) if cv > 0 else 0
+    sub = stones.get("dem_substeps", 0) if cv > 0 else 0
+    return perf["stepping_time_s"] / perf["steps_this_run"], perf["steps_this_run"], n, perf["mlups"], sub
 
 
 def main():
@@ -167,22 +170,23 @@ def main():
     out_dir.mkdir(parents=True, exist_ok=True)
     env = dict(os.environ, OMP_NUM_THREADS=str(a.threads))
     rows = []
-    print("| route | Cv [%] | stones | ms per step | MLUPS | overhead over the plain fluid |")
-    print("|---|---|---|---|---|---|")
+    print("| route | Cv [%] | stones | DEM sub-steps | ms per step | MLUPS | overhead over the plain fluid |")
+    print("|---|---|---|---|---|---|---|")
     for route in a.routes.split(","):
         base = None
         for cv in [float(c) for c in a.cv.split(",")]:
-            t, steps, n, mlups = run(route, cv, a.steps, out_dir, env)
+            t, steps, n, mlups, sub = run(route, cv, a.steps, out_dir, env)
             base = t if cv == 0 else base
             over = t / base - 1 if base else float("nan")
-            rows.append((route, cv, n, steps, t, mlups, over))
-            print(f"| {route} | {100 * cv:.0f} | {n} | {1e3 * t:.2f} | {mlups:.1f} | {100 * over:+.1f} % |", flush=True)
+            rows.append((route, cv, n, sub, steps, t, mlups, over))
+            print(f"| {route} | {100 * cv:.0f} | {n} | {sub} | {1e3 * t:.2f} | {mlups:.1f} | {100 * over:+.0f} % |",
+                  flush=True)
     csv = Path(a.csv)
     csv.parent.mkdir(parents=True, exist_ok=True)
     tmp = csv.with_suffix(".tmp")
     with tmp.open("w") as f:
         f.write(f"# threads={a.threads}, load at start {os.getloadavg()[0]:.2f}\n")
-        f.write("route,cv,stones,steps,seconds_per_step,mlups,overhead\n")
+        f.write("route,cv,stones,dem_substeps,steps,seconds_per_step,mlups,overhead\n")
         for r in rows:
             f.write(",".join(str(x) for x in r) + "\n")
     tmp.replace(csv)

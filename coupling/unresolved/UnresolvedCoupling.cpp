@@ -13,12 +13,6 @@ namespace ballast::coupling {
 namespace {
 constexpr double cs2 = 1.0 / 3.0;
 
-// Apparent (rheological) kinematic viscosity at shear rate g, lattice units: the eddy viscosity of
-// an LES closure is a property of the resolved flow, not of the slurry around a stone.
-double apparentNu(const lbm::FluidModel& m, double g) {
-  if (!m.powerLaw) return m.nu;
-  return lbm::PowerLawViscosity{m.powerLawK, m.powerLawN, m.nuMin, m.nuMax}.nu(g);
-}
 }  // namespace
 
 UnresolvedCoupling::UnresolvedCoupling(lbm::Fluid& fluid, dem::World& world, UnresolvedParams params)
@@ -75,13 +69,19 @@ void UnresolvedCoupling::snapshot(bool neighbours) {
     }
   velocity_.resize(cells);
   gammaDot_.resize(cells);
+  nu_.resize(cells);
   const auto& flags = fluid_.flags();
+  // The apparent (rheological) viscosity: the eddy viscosity of an LES closure is a property of
+  // the resolved flow, not of the slurry around a stone.
+  const auto& m = fluid_.model();
+  const lbm::PowerLawViscosity law = m.powerLaw ? lbm::PowerLawViscosity(m.powerLawK, m.powerLawN, m.nuMin, m.nuMax) : lbm::PowerLawViscosity();
 #pragma omp parallel for schedule(static)
   for (std::size_t i = 0; i < cells; ++i) {
     if (!need_[i] || flags[i] != lbm::CellType::Fluid) continue;
     const lbm::CellState s = fluid_.cell(i);
     velocity_[i] = Eigen::Vector3d(s.u[0], s.u[1], s.u[2]) / eps_.epsilon()[i];
     gammaDot_[i] = s.gammaDot;
+    nu_[i] = m.powerLaw ? law.nu(s.gammaDot) : m.nu;
   }
 }
 
@@ -103,7 +103,7 @@ LocalFluid UnresolvedCoupling::average(const Footprint& f) const {
     const double wt = f.weight[n];
     const Eigen::Vector3d& ui = velocity_[i];
     u += wt * ui;
-    nu += wt * apparentNu(fluid_.model(), gammaDot_[i]);
+    nu += wt * nu_[i];
     gamma += wt * gammaDot_[i];
     eps += wt * e[i];
     Eigen::Matrix3d grad;  // grad(a, b) = d u_b / d x_a

@@ -118,10 +118,11 @@ class UnresolvedCoupling {
   std::vector<double> beta_;
   std::vector<Eigen::Vector3d> explicit_, implicit_, uNew_, liftsAtStart_;
   std::vector<Eigen::Vector3d> pending_;  // per stone, in the order after the last step
-  // Per cell, where need_: the interstitial velocity and shear rate (lattice units) of the fluid.
+  // Per cell, where need_: the interstitial velocity, shear rate and apparent viscosity (lattice
+  // units) of the fluid.
   std::vector<char> need_;
   std::vector<Eigen::Vector3d> velocity_;
-  std::vector<double> gammaDot_;
+  std::vector<double> gammaDot_, nu_;
   ExchangeBalance balance_;
   int subcycles_ = 1;
 };
