@@ -49,10 +49,9 @@ class ResolvedCoupling {
 
   void step();  // one fluid step + its DEM sub-cycles
 
-  // Hydrodynamic load (momentum exchange only, SI) and that plus buoyancy (the lubrication force,
-  // re-evaluated in each DEM sub-step, comes on top).
+  // Hydrodynamic load (momentum exchange only, SI; buoyancy and the lubrication force, re-evaluated
+  // in each DEM sub-step, come on top).
   const std::vector<Eigen::Vector3d>& hydroForce() const { return hydroForce_; }
-  const std::vector<Eigen::Vector3d>& externalForce() const { return totalForce_; }
   const MappingMassReport& massReport() const { return mass_; }
   int subcycles() const { return subcycles_; }
   const SphereMapping& mapping() const { return mapping_; }
