@@ -113,7 +113,7 @@ std::vector<std::int64_t> insertStones(World& world, const InsertionConfig& c) {
     msg << "insertion: the region (radius " << c.radius_m << " m, z " << c.z_bottom_m << " to "
         << c.z_top_m << " m) holds at most " << sites.size() << " stones of diameter " << dMax
         << " m without overlap, but " << diameters.size()
-        << " were requested; raise insertion.z_top_m or reduce the stones";
+        << " were requested; raise the region's top (InsertionConfig::z_top_m) or reduce the stones";
     throw std::invalid_argument(msg.str());
   }
   std::mt19937_64 rng(c.seed ^ 0x5DEECE66DULL);
