@@ -163,6 +163,9 @@ int main(int argc, char** argv) {
       ->transform(CLI::CheckedTransformer(std::map<std::string, lbm::CollisionKind>{
           {"bgk", lbm::CollisionKind::BGK}, {"trt", lbm::CollisionKind::TRT},
           {"regularized", lbm::CollisionKind::Regularized}}, CLI::ignore_case));
+  drag->add_option("--precision", dragBase.precision, "population storage: double (default) or single")
+      ->transform(CLI::CheckedTransformer(std::map<std::string, lbm::Precision>{
+          {"double", lbm::Precision::Double}, {"single", lbm::Precision::Single}}, CLI::ignore_case));
   drag->add_option("--out", outDir, "output folder (default: out)");
 
   std::vector<std::string> varyArgs;

@@ -31,6 +31,7 @@ DragResult runFixedSphereDrag(const DragCase& c) {
   }
   m.les = c.les;
   m.collision = c.collision;
+  m.precision = c.precision;
   lbm::Box box({W, W, Lz}, {true, true, false}, true);
   auto fluid = lbm::makeFluid(m, box, lbm::Block({W, W, Lz}));
   fluid->setInletVelocity({0.0, 0.0, U});

@@ -23,6 +23,7 @@ struct DragCase {
   double targetNu = 0.1;          // preferred lattice viscosity (sets U at low Re)
   bool les = false;               // Smagorinsky (needed at Re ~ 1000)
   lbm::CollisionKind collision = lbm::CollisionKind::TRT;
+  lbm::Precision precision = lbm::Precision::Double;  // storage of the populations
   SphereBoundary boundary = SphereBoundary::Bouzidi;
   double flowThroughs = 3.0;      // minimum run length in L / U
   double tolerance = 2e-3;        // relative change of the window-mean drag that counts as steady
