@@ -11,8 +11,10 @@
 //     f[Q] into an "omp simd array" and then refuses to vectorise): the per-direction source
 //     pointers are pre-shifted by -c_q, so every load and store is unit-stride, and the whole
 //     collision (cell(), inlined by flatten, q loops fully unrolled) vectorises across cells.
-//     Power law (Newton solve) and Smagorinsky (std::sqrt with errno) are control flow the
-//     vectoriser refuses: they run the same loop scalar.
+//     A power law vectorises too: closed forms on its cap and floor, a fixed number of branch-free
+//     Newton steps with libmvec's pow between them (LocalRelaxation::attempt); the cells that did
+//     not converge are collided again, scalar, after the loop. This needs the kernels compiled
+//     with -fno-math-errno -fno-trapping-math (BALLAST_KERNEL_FLAGS).
 //   - The moments, equilibria and collisions work on opposite pairs and leave out the terms of
 //     zero velocity components at compile time (lbm/lattice/Lattice.h): about 300 instead of 560
 //     AVX-512 instructions per 8 D3Q19 cells.

@@ -59,7 +59,7 @@ struct LocalRelaxation {
     } else {
       const Branch b = branch(P, i);
       if (b.constant) return onConstantBranch(b.nu, b.P, i);
-      double g = start(b.P, guess), lo = viscosity.gLow, hi = std::min(viscosity.gHigh, 2.0 * b.P);
+      auto [g, lo, hi] = start(b.P, guess);
       for (int it = 0; it < maxIterations && !newtonStep(b.P, g, lo, hi, i);) ++it;
       return {b.P / g, g};  // h(g) = g tau - P = 0
     }
@@ -78,7 +78,7 @@ struct LocalRelaxation {
       return {solve(P, guess, i), true};
     } else {
       const Branch b = branch(P, i);
-      double g = start(b.P, guess), lo = viscosity.gLow, hi = std::min(viscosity.gHigh, 2.0 * b.P);
+      auto [g, lo, hi] = start(b.P, guess);
       bool done = false;
 #pragma GCC unroll 8
       for (int it = 0; it < VectorIterations; ++it) {
@@ -116,11 +116,14 @@ struct LocalRelaxation {
     return {b + a * g, g};
   }
 
-  // Newton on the power-law branch starts from the last step's shear rate when it lies in the
-  // bracket [gLow, min(gHigh, 2P)] (tau >= 1/2 bounds g by 2P), else from the bracket's middle.
-  double start(double P, double guess) const {
+  // Newton on the power-law branch: the bracket [gLow, min(gHigh, 2P)] (tau >= 1/2 bounds g by
+  // 2P), and the start, the last step's shear rate when it lies inside, else the middle.
+  struct Start {
+    double g, lo, hi;
+  };
+  Start start(double P, double guess) const {
     const double lo = viscosity.gLow, hi = std::min(viscosity.gHigh, 2.0 * P);
-    return (guess > lo && guess < hi) ? guess : 0.5 * (lo + hi);
+    return {(guess > lo && guess < hi) ? guess : 0.5 * (lo + hi), lo, hi};
   }
 
   // One safeguarded Newton step for h(g) = g (1/2 + 3 nu(g) + 3 nu_t(g)) - P on the power-law
