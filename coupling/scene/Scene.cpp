@@ -96,6 +96,7 @@ lbm::InletLaw readInlet(CaseReader& r) {
     law.kind = lbm::InletLaw::Kind::Ramp;
     law.rampStart = r.number("inlet.ramp_start_s", nonNegative(1e4), 0.5);
     law.rampRate = r.number("inlet.ramp_rate_m_s2", closed(0.0, 100.0), 0.2);
+    if (r.has("inlet.ramp_max_m_s")) law.rampMax = r.number("inlet.ramp_max_m_s", closed(0.0, 50.0));
   } else if (kind == "staircase") {
     law.kind = lbm::InletLaw::Kind::Staircase;
     law.stepSize = r.number("inlet.step_m_s", closed(0.0, 10.0), 0.05);

@@ -15,10 +15,18 @@ namespace ballast::lbm {
 
 enum class WallScheme { Staircase, Bouzidi };
 
+// Bouzidi's interpolation does not conserve mass: a link returns v instead of the f*_q(x) - m of
+// halfway bounce-back. Where the flow changes fast along the wall (a plug inflow meeting the pipe
+// wall) this lost 1-6 % of the inflow in the first cells of coarse pipes (tests/lbm/test_inlet_flux.cpp).
+// The difference is given back to the cell's rest population (c_0 = 0: the momentum of the
+// interpolation is untouched), so each cell exchanges with the wall exactly the mass of halfway
+// bounce-back; the mass-conserving idea of Bao, Yuan & Schaefer (2008, J. Comput. Phys. 227).
 template <class L, class T>
 void applyNoSlipWall(const Block& b, const CellFlags& flags, const std::vector<WallLink>& links, WallScheme scheme,
                      PdfField<L, T>& f, const std::array<double, 3>* wallVelocity = nullptr) {
   const long n = long(links.size());
+  const bool interpolated = scheme == WallScheme::Bouzidi;
+  std::vector<double> lost(interpolated ? n : 0);  // per link: halfway value - interpolated value
 #pragma omp parallel for schedule(static)
   for (long k = 0; k < n; ++k) {
     const WallLink& l = links[k];
@@ -26,13 +34,16 @@ void applyNoSlipWall(const Block& b, const CellFlags& flags, const std::vector<W
     const std::size_t x = l.cell;
     const std::size_t wall = x + b.offset(L::c[q]);
     const double moving = wallVelocity ? movingWallTerm(L::w[q], L::c[q], wallVelocity[k].data()) : 0.0;
-    const bool interpolated = scheme == WallScheme::Bouzidi;
     const std::size_t behind = x - b.offset(L::c[q]);
     const bool behindFlows = interpolated && (flags[behind] == CellType::Fluid || flags[behind] == CellType::Ghost);
     const double v = bouncedPopulation(interpolated, l.delta, f(q, x), f(o, x), behindFlows ? double(f(q, behind)) : 0.0,
                                        behindFlows, moving);
     f(o, wall) = T(v);
+    if (interpolated) lost[k] = double(f(q, x)) - moving - double(f(o, wall));
   }
+  // In link order, one thread: a cell's links are consecutive (q order), so the sums are the same
+  // for every thread count and every decomposition of the grid. Reads no value pass 1 wrote.
+  for (long k = 0; k < long(lost.size()); ++k) f(0, links[k].cell) = T(f(0, links[k].cell) + lost[k]);
 }
 
 }  // namespace ballast::lbm

@@ -22,6 +22,9 @@ class Geometry {
   virtual double wallFraction(std::array<int, 3> /*g*/, const int /*c*/[3]) const { return 0.5; }
   // Inlet velocity at the inlet cell g relative to the mean, before normalisation.
   virtual double inletShape(std::array<int, 3> /*g*/) const { return 1.0; }
+  // Area (cells^2) of the cross-section the mean inlet velocity refers to: the inlet profile is
+  // scaled so that the volume flux is u_mean times this area. 0: the number of inlet cells.
+  virtual double inletArea() const { return 0.0; }
   // Distance (cells) from the point p (global cell units, cell centre g + 1/2) to the nearest
   // no-slip wall; used by wall functions and low-Reynolds damping. Infinite: no wall.
   virtual double wallDistance(std::array<double, 3> /*p*/) const { return std::numeric_limits<double>::infinity(); }

@@ -51,6 +51,10 @@ class Pipe : public Geometry {
     return (3.0 * n + 1.0) / (n + 1.0) * std::max(0.0, 1.0 - std::pow(r, (n + 1.0) / n));
   }
 
+  // The pipe's own area, not the inlet cells' staircase: u_mean is the flow rate over pi R^2
+  // (paper Sec. 4.2, 2 m/s in D = 0.3 m is 510 m^3/h), whatever the wall scheme.
+  double inletArea() const override { return M_PI * radius_ * radius_; }
+
  private:
   double radial2(std::array<int, 3> g) const {
     const double px = g[0] + 0.5 - 0.5 * n_[0], py = g[1] + 0.5 - 0.5 * n_[1];

@@ -1,5 +1,6 @@
 #include "lbm/geometry/Voxelize.h"
 
+#include <cstdlib>
 #include <stdexcept>
 
 #include "lbm/grid/Halo.h"
@@ -43,8 +44,8 @@ CellFlags voxelize(const Block& b, const Geometry& g) { return voxelize(b, g, Pe
 template <class L>
 BoundaryLinks findBoundaryLinks(const Block& b, const CellFlags& flags, const Geometry& g, const PlaneExchange& halo) {
   BoundaryLinks links;
-  double shapeSum = 0.0;
-  std::size_t shapeCount = 0;
+  double fluxSum36 = 0.0;  // 36 x the inlet's volume flux per unit mean velocity, cells^2
+  double inletCells = 0.0;
   for (int z = 0; z < b.size[2]; ++z)
     for (int y = 0; y < b.size[1]; ++y)
       for (int x = 0; x < b.size[0]; ++x) {
@@ -63,7 +64,12 @@ BoundaryLinks findBoundaryLinks(const Block& b, const CellFlags& flags, const Ge
             case CellType::Inlet: {
               const double s = g.inletShape(global(b, nb));
               links.inlet.push_back({cell, dir, s});
-              if (L::c[q][0] == 0 && L::c[q][1] == 0) shapeSum += s, ++shapeCount;
+              // The mass this link injects per step is 6 w_q |c_qz| rho0 u (VelocityInlet.h): a
+              // column of inlet links carries 1 rho0 u, an edge cell whose diagonals meet the wall less.
+              // Summed in units of 1/36 (216 w_q is an integer for D3Q19 and D3Q27), so that a plug's
+              // sum is exact and the same for every decomposition.
+              fluxSum36 += 216.0 * L::w[q] * std::abs(L::c[q][2]) * s;
+              if (L::c[q][0] == 0 && L::c[q][1] == 0) ++inletCells;
               break;
             }
             case CellType::Outlet:
@@ -75,11 +81,13 @@ BoundaryLinks findBoundaryLinks(const Block& b, const CellFlags& flags, const Ge
           }
         }
       }
-  shapeSum = halo.sumOverBlocks(shapeSum);
-  const double inletCells = halo.sumOverBlocks(double(shapeCount));
+  // Scale the profile so that the flux is u_mean times the geometry's inlet area (the pipe's
+  // pi R^2), or times the number of inlet cells.
+  const double fluxSum = halo.sumOverBlocks(fluxSum36) / 36.0;
+  inletCells = halo.sumOverBlocks(inletCells);
   if (inletCells > 0) {
-    if (!(shapeSum > 0.0)) throw std::runtime_error("inlet profile has zero mean over the inlet cells");
-    const double norm = inletCells / shapeSum;
+    if (!(fluxSum > 0.0)) throw std::runtime_error("inlet profile has zero mean over the inlet cells");
+    const double norm = (g.inletArea() > 0.0 ? g.inletArea() : inletCells) / fluxSum;
     for (auto& l : links.inlet) l.shape *= norm;
   }
   return links;

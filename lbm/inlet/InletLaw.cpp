@@ -11,7 +11,7 @@ namespace ballast::lbm {
 double InletLaw::operator()(double t) const {
   switch (kind) {
     case Kind::Constant: return velocity;
-    case Kind::Ramp: return t <= rampStart ? 0.0 : rampRate * (t - rampStart);
+    case Kind::Ramp: return t <= rampStart ? 0.0 : std::min(rampMax, rampRate * (t - rampStart));
     case Kind::Staircase: return stepSize * std::floor((t + stepOffset) / stepPeriod);
     case Kind::Table: {
       if (tableTime.empty()) return 0.0;
@@ -40,7 +40,10 @@ std::string InletLaw::describe() const {
   std::ostringstream s;
   switch (kind) {
     case Kind::Constant: s << "constant " << velocity << " m/s"; break;
-    case Kind::Ramp: s << "ramp (Eq. 13): 0 until " << rampStart << " s, then " << rampRate << " m/s^2"; break;
+    case Kind::Ramp:
+      s << "ramp (Eq. 13): 0 until " << rampStart << " s, then " << rampRate << " m/s^2";
+      if (std::isfinite(rampMax)) s << ", held at " << rampMax << " m/s";
+      break;
     case Kind::Staircase:
       s << "staircase (Eq. 14): " << stepSize << " m/s * floor((t + " << stepOffset << " s) / " << stepPeriod << " s)";
       break;

@@ -4,6 +4,7 @@ ballast_test(lbm_tests LABEL unit LIBS ballast_lbm SOURCES
   test_taylor_green.cpp
   test_power_law_pipe.cpp
   test_mass_conservation.cpp
+  test_inlet_flux.cpp
   test_tgv1600.cpp
   kernel/test_stream_collide.cpp
   turbulence/test_k_epsilon.cpp)

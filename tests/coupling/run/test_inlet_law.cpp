@@ -21,6 +21,18 @@ TEST(InletLaw, Eq13SingleStoneRamp) {
   EXPECT_DOUBLE_EQ(law(8.9), 1.68);  // and the 75 mm one at 8.9 s
 }
 
+// The constant-velocity runs of Table 2 (10 s at each water velocity) as a ramp held at u_max.
+TEST(InletLaw, RampHeldAtItsMaximum) {
+  InletLaw law;
+  law.kind = InletLaw::Kind::Ramp;
+  law.rampStart = 1.5, law.rampRate = 2.0, law.rampMax = 0.65;
+  EXPECT_EQ(law(1.5), 0.0);
+  EXPECT_DOUBLE_EQ(law(1.75), 0.5);
+  EXPECT_DOUBLE_EQ(law(1.825), 0.65);  // reached at 1.5 + 0.65 / 2 s
+  EXPECT_EQ(law(11.5), 0.65);
+  EXPECT_EQ(law.maximum(20.0), 0.65);
+}
+
 TEST(InletLaw, Eq14GroupStaircase) {
   InletLaw law;
   law.kind = InletLaw::Kind::Staircase;

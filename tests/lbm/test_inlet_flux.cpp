@@ -1,0 +1,74 @@
+// The velocity inlet delivers the flow rate it is asked for: u_mean times the pipe's area pi R^2.
+// Reference: mass conservation. The moving-wall inlet (lbm/boundary/VelocityInlet.h) injects
+// 6 w_q |c_qz| rho0 u per link and step, and the profile is scaled (lbm/geometry/Voxelize.cpp)
+// so that the links of the whole inlet inject rho0 u_mean pi R^2; once the flow is steady every
+// plane of the pipe carries that mass flux. The paper's velocities are flow rates over the pipe
+// area (Sec. 4.2: 2 m/s in D = 0.3 m is 510 m^3/h), so this is what makes a pick-up velocity here
+// mean the same as the paper's.
+// Until 2026-12-17 the profile was scaled by the number of inlet cells, not counting that the
+// diagonal links of the edge cells meet the wall rather than the inlet, and Bouzidi's interpolated
+// bounce-back lost mass where the plug meets the wall (lbm/boundary/NoSlipWall.h): with Bouzidi
+// walls the pipe carried 1.3 % (R = 6.67) and 0.8 % (R = 10) less than asked here, 6.7 % in the
+// paper's water pipe with LES (29.3 against 31.4 kg/s at 1 m/s), and this test failed.
+// Tolerance 0.5 %: the flux through a plane is estimated from the cell-centre momentum
+// sum rho u_z, which near an interpolated wall is not exactly the flux across the cell faces:
+// measured 0.06 % low at R = 6.67 and 10 once mass is conserved (1.4 % at R = 4.5, where a third of
+// the cells touch the wall: too coarse a pipe for this estimate, so not tested). The steady state
+// is checked by the spread between three planes.
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <cstdio>
+#include <numbers>
+
+#include "lbm/Fluid.h"
+#include "lbm/geometry/Pipe.h"
+
+using namespace ballast::lbm;
+
+namespace {
+
+struct Case {
+  LatticeKind lattice;
+  WallScheme wall;
+  InletProfile profile;
+  double radius;  // cells
+};
+
+void expectFluxIsUTimesPipeArea(const Case& c) {
+  FluidModel m;
+  m.lattice = c.lattice, m.collision = CollisionKind::TRT, m.nu = 0.1, m.wallScheme = c.wall;
+  const int nxy = int(std::ceil(2.0 * c.radius)) + 2, nz = 24;
+  const Pipe pipe(nxy, nz, c.radius, false, c.profile);
+  const Block block({nxy, nxy, nz});
+  auto fluid = makeFluid(m, pipe, block);
+  fluid->initialize([](std::array<int, 3>, double& rho, std::array<double, 3>& u) { rho = 1.0, u = {0.0, 0.0, 0.0}; });
+  const double U = 0.03;
+  fluid->setInletVelocity({0.0, 0.0, U});
+  for (int s = 0; s < 3000; ++s) fluid->step();  // ~7 viscous times R^2 / nu
+  const double expected = U * std::numbers::pi * c.radius * c.radius;
+  double lo = 1e300, hi = -1e300;
+  for (int z : {4, 12, 20}) {
+    const double ratio = fluid->massFluxZ(z) / expected;
+    lo = std::min(lo, ratio), hi = std::max(hi, ratio);
+    EXPECT_NEAR(ratio, 1.0, 5e-3) << "plane " << z;
+  }
+  EXPECT_LT(hi - lo, 1e-3) << "not steady";
+  std::printf("%s, %s walls, %s, R = %.3f cells: flux / (U pi R^2) = %.5f .. %.5f\n", m.describe().c_str(),
+              c.wall == WallScheme::Bouzidi ? "Bouzidi" : "staircase",
+              c.profile == InletProfile::Plug ? "plug" : "developed", c.radius, lo, hi);
+}
+
+}  // namespace
+
+// The paper's two pipes in 15 mm cells (D = 0.2 m: R = 6.67; D = 0.3 m: R = 10), plug inflow.
+TEST(InletFlux, PlugDeliversMeanVelocityTimesPipeArea) {
+  for (double r : {0.1 / 0.015, 0.15 / 0.015})
+    expectFluxIsUTimesPipeArea({LatticeKind::D3Q19, WallScheme::Bouzidi, InletProfile::Plug, r});
+}
+
+TEST(InletFlux, DevelopedProfileStaircaseWallsAndD3Q27) {
+  expectFluxIsUTimesPipeArea({LatticeKind::D3Q19, WallScheme::Bouzidi, InletProfile::Developed, 0.1 / 0.015});
+  expectFluxIsUTimesPipeArea({LatticeKind::D3Q19, WallScheme::Staircase, InletProfile::Plug, 0.1 / 0.015});
+  expectFluxIsUTimesPipeArea({LatticeKind::D3Q27, WallScheme::Bouzidi, InletProfile::Plug, 0.15 / 0.015});
+}
