@@ -213,17 +213,37 @@ void Simulation::restartFromCheckpoint(const CheckpointData& d) {
   lastCheckpointStep_ = d.steps;
 }
 
+// A stone faster than the fluid's limit (|u| <= 0.5 dx/dt) or not finite, as "stone ... " text.
+std::optional<std::string> Simulation::stoneInstability(double uMax_m_s) const {
+  if (!stones_) return std::nullopt;
+  const auto& P = stones_->world().particles();
+  for (std::size_t i = 0; i < P.size(); ++i) {
+    const double v = P.velocity[i].norm();
+    if (P.position[i].allFinite() && std::isfinite(v) && v <= uMax_m_s) continue;
+    std::ostringstream s;
+    s << "stone " << P.id[i] << ": speed " << v << " m/s (allowed <= " << uMax_m_s << " m/s, the fluid's 0.5 dx/dt) at ("
+      << P.position[i][0] << ", " << P.position[i][1] << ", " << P.position[i][2] << ") m";
+    return s.str();
+  }
+  return std::nullopt;
+}
+
 std::optional<std::string> Simulation::checkHealth() {
   const double uMax = 0.5;  // lattice units: |u| > 0.5 (Mach 0.87) means the run is lost
   const auto bad = fluid_->findInstability(0.5, 2.0, uMax);
-  if (!bad) return std::nullopt;
-  const auto& c = bad->cell;
+  const auto stone = bad ? std::nullopt : stoneInstability(uMax * derived_.units.dx / derived_.units.dt);
+  if (!bad && !stone) return std::nullopt;
   const double dx = derived_.units.dx;
   std::ostringstream s;
-  s << "unstable at step " << fluid_->steps() << " (t = " << time() << " s): " << bad->quantity << " = "
-    << bad->value << " (lattice units; allowed " << (bad->quantity == "density" ? "[0.5, 2]" : "<= 0.5")
-    << ") in cell (" << c[0] << ", " << c[1] << ", " << c[2] << ") at (" << (c[0] + 0.5) * dx << ", "
-    << (c[1] + 0.5) * dx << ", " << (c[2] + 0.5) * dx << ") m";
+  s << "unstable at step " << fluid_->steps() << " (t = " << time() << " s): ";
+  if (bad) {
+    const auto& c = bad->cell;
+    s << bad->quantity << " = " << bad->value << " (lattice units; allowed "
+      << (bad->quantity == "density" ? "[0.5, 2]" : "<= 0.5") << ") in cell (" << c[0] << ", " << c[1] << ", " << c[2]
+      << ") at (" << (c[0] + 0.5) * dx << ", " << (c[1] + 0.5) * dx << ", " << (c[2] + 0.5) * dx << ") m";
+  } else {
+    s << *stone;
+  }
   if (lastCheckpointStep_ >= 0)
     s << "; the last good checkpoint (step " << lastCheckpointStep_ << ") is " << (options_.out / "checkpoint.h5").string();
   return s.str();

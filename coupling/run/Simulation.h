@@ -60,6 +60,7 @@ class Simulation {
   void progress(bool final);
   void writeSummary(const RunResult& r);
   nlohmann::json pickUpJson() const;
+  std::optional<std::string> stoneInstability(double uMax_m_s) const;
   std::optional<std::string> checkHealth();
   static std::int64_t interval(double every_s, double dt);
 

@@ -4,6 +4,8 @@
 #include <algorithm>
 #include <array>
 #include <cmath>
+#include <stdexcept>
+#include <string>
 
 namespace ballast::dem {
 
@@ -45,6 +47,9 @@ std::vector<ParticlePair> findCandidatePairs(const std::vector<Eigen::Vector3d>&
                                              const std::vector<double>& radius, double skin) {
   const long n = static_cast<long>(position.size());
   if (n < 2) return {};
+  for (long i = 0; i < n; ++i)  // a blown-up stone would make the grid's cell count meaningless
+    if (!position[i].allFinite())
+      throw std::runtime_error("DEM: stone " + std::to_string(i) + " has a non-finite position");
   const double rMax = *std::max_element(radius.begin(), radius.end());
   const Grid grid = makeGrid(position, 2.0 * rMax + skin);
 

@@ -248,6 +248,17 @@ class Run:
         self.mlups = num(get(s, "performance", "mlups"))
         self.law = get(self.inputs, "inlet", "law")
         self.max_inlet = num(get(s, "results", "last_inlet_velocity_m_s"))
+        # A run that holds one inlet velocity (the paper's Table 2 protocol: 10 s at each velocity):
+        # law "constant", or a ramp held at inlet.ramp_max_m_s; its flow starts at ramp_start_s.
+        self.held, self.flow_start = None, 0.0
+        if self.law == "constant":
+            self.held = num(get(self.inputs, "inlet", "velocity_m_s"))
+        elif self.law == "ramp" and num(get(self.inputs, "inlet", "ramp_max_m_s")) is not None:
+            self.held = num(get(self.inputs, "inlet", "ramp_max_m_s"))
+            self.flow_start = num(get(self.inputs, "inlet", "ramp_start_s")) or 0.0
+        self.group_time = num(get(p, "group_80_percent_out", "time_s"))
+        self.residual_end = num(get(s, "results", "residual_mass_fraction"))
+        self.end_time = num(get(s, "results", "time_s"))
 
     def _fluid_label(self):
         if self.rheology == "power_law":
@@ -414,6 +425,9 @@ def figure_10(runs, paper, folder):
     for r in stone_runs:
         _ = r.series  # the highest inlet velocity, for the runs that did not pick up
     stone_runs = [r for r in stone_runs if r.pickup() is not None or r.max_inlet is not None]
+    families = held_families(stone_runs)
+    held = {id(r) for rs in families.values() for r in rs}
+    stone_runs = [r for r in stone_runs if id(r) not in held]
     fluids = [f for f in ("slurry", "water") if any(r.fluid == f for r in stone_runs)]
     fluids += sorted({r.fluid for r in stone_runs} - set(fluids))
     if not fluids:
@@ -442,6 +456,19 @@ def figure_10(runs, paper, folder):
                         label=f"{route}, {kind}: not reached by (lower bound)")
                 for a, b in low:
                     ax.annotate("", xy=(a, b + 0.08), xytext=(a, b), arrowprops=dict(arrowstyle="->", color=c))
+        for (route, f, d, _, _, _), rs in families.items():
+            if f != fluid:
+                continue
+            pu, below = family_pickup(rs)
+            m = markers.get(route, "D")
+            if pu is not None:
+                ax.plot([d], [pu], m, color="C2", ms=8, ls="none", label=f"{route}, group held at U (Table 2 runs)")
+                if below is not None:
+                    ax.plot([d, d], [below, pu], "-", color="C2", lw=2, alpha=0.5)
+            else:
+                ax.plot([d], [below], m, mfc="none", color="C2", ms=8, ls="none",
+                        label=f"{route}, group held at U: none transported up to")
+                ax.annotate("", xy=(d, below + 0.08), xytext=(d, below), arrowprops=dict(arrowstyle="->", color="C2"))
         if fluid == "slurry" and wc:
             s = paper_diameter_values(get(wc, "single_pickup_m_s"))
             g = paper_diameter_values(get(wc, "group_pickup_m_s"))
@@ -463,12 +490,71 @@ def figure_10(runs, paper, folder):
         ax.set_ylabel("pick-up velocity [m/s]")
         ax.set_title(f"{fluid} (Fig. 10 analogue)", fontsize=10)
         ax.grid(alpha=0.3)
-        if ax.get_legend_handles_labels()[0]:
-            ax.legend(fontsize=7)
+        handles, labels = ax.get_legend_handles_labels()
+        if handles:
+            unique = dict(zip(labels, handles))
+            ax.legend(unique.values(), unique.keys(), fontsize=7)
     fig.tight_layout()
     path = os.path.join(folder, "fig10_pickup_diameter.png")
     save_figure(fig, path)
     return path, None
+
+
+def held_families(runs):
+    """Group runs held at one inlet velocity, by everything but that velocity: {key: [runs by U]}."""
+    fam = {}
+    for r in runs:
+        if r.kind == "group" and r.held is not None and r.completed and r.d_mm is not None:
+            key = (r.route, r.fluid, round(r.d_mm, 3), round(r.mass or 0.0, 2), r.D, r.h)
+            fam.setdefault(key, []).append(r)
+    return {k: sorted(v, key=lambda r: r.held) for k, v in sorted(fam.items(), key=lambda kv: str(kv[0]))}
+
+
+def family_pickup(rs):
+    """(pick-up, highest U below it that did not transport): the lowest held U with 80 % out."""
+    hit = [r.held for r in rs if r.group is not None]
+    if not hit:
+        return None, max(r.held for r in rs)
+    low = [r.held for r in rs if r.group is None and r.held < min(hit)]
+    return min(hit), (max(low) if low else None)
+
+
+def held_table(runs, paper):
+    fam = held_families(runs)
+    if not fam:
+        return None
+    wt = get(paper, "group_pickup_water", default={})
+    exp = dict(paper_pairs(wt, "diameters_mm", "experiment_m_s"))
+    sim = dict(paper_pairs(wt, "diameters_mm", "paper_simulation_m_s"))
+    lines = ["| route | fluid | d [mm] | mass [kg] | held U [m/s]: residual mass at the end, 80 % out after | "
+             "pick-up [m/s] | experiment | paper simulation | ours − experiment |",
+             "|---|---|---|---|---|---|---|---|---|"]
+    errors = []
+    for (route, fluid, d, mass, D, h), rs in fam.items():
+        cells = []
+        for r in rs:
+            out = f"{r.group_time - r.flow_start:.1f} s" if r.group_time is not None else "no"
+            cells.append(f"{r.held:.2f}: {fmt(r.residual_end, 2)}, {out}")
+        pu, below = family_pickup(rs)
+        water = fluid == "water" and D is not None and abs(D - 0.2) < 1e-6
+        e, p = (exp.get(d), sim.get(d)) if water else (None, None)
+        if pu is None:
+            pcell = f"> {below:.2f}"
+        else:
+            pcell = f"{pu:.2f}" + (f" (> {below:.2f})" if below is not None else " (lowest tried)")
+        err = "–"
+        if pu is not None and e:
+            errors.append(abs(pu - e) / e)
+            err = f"{100 * (pu - e) / e:+.1f} %"
+        lines.append("| " + " | ".join(md_cell(x) for x in [
+            route, fluid, f"{d:g}", fmt(mass, 2), "; ".join(cells), pcell, fmt(e), fmt(p), err]) + " |")
+    summary = None
+    if errors:
+        summary = (f"Against the experiment (Table 2), over the {len(errors)} size(s) with a pick-up: mean |error| "
+                   f"{100 * sum(errors) / len(errors):.2f} %, max {100 * max(errors):.2f} % (the paper's own simulation: "
+                   f"mean {fmt(num(get(wt, 'paper_simulation_error_mean_pct')))} %, max "
+                   f"{fmt(num(get(wt, 'paper_simulation_error_max_pct')))} % over all five sizes).")
+    return lines, summary
 
 
 def figure_11(runs, paper, folder):
@@ -655,6 +741,23 @@ def main(argv=None):
                      "single runs: `single_stone_lifted`; group runs: `group_80_percent_out`; circles unresolved, "
                      "squares resolved; open markers with an arrow: not reached by the run's highest inlet "
                      "velocity. Paper: slurry single and 30 kg group (Fig. 10), water 10 kg groups (Table 2).")
+
+    md += ["## Table 2 analogue: groups held at one inlet velocity", ""]
+    ht = held_table(runs, paper)
+    if ht is None:
+        md += ["No group run held at one inlet velocity (`inlet.law = \"constant\"`, or a ramp with "
+               "`inlet.ramp_max_m_s`).", ""]
+    else:
+        lines, summary = ht
+        md += lines + [""]
+        md += ["The paper's protocol for Table 2 (Sec. 3.2): one run per water velocity, each 10 s. Runs of the same "
+               "route, fluid, diameter, mass, pipe diameter and height form a family; the residual mass is the "
+               "run's last `results.residual_mass_fraction`, \"80 % out after\" the time from the start of the "
+               "flow (`inlet.ramp_start_s`) to `results.pickup.group_80_percent_out`; the pick-up velocity is "
+               "the lowest held velocity that transported 80 % of the mass, bracketed by the highest one below it "
+               "that did not. Error = (ours − experiment) / experiment.", ""]
+        if summary:
+            md += [summary, ""]
 
     md += ["## Fig. 11 analogue: 30 mm slurry groups against Cv", ""]
     md += add_figure(figure_11(runs, paper, fig_dir),

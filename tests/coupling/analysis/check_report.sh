@@ -89,5 +89,27 @@ cv = 100 * g["derived"]["stones"]["inserted_mass_kg"] / 2650.0 / (3.141592653589
 grow = next(l for l in lines if l.startswith("| runs/group_30mm_30kg_staircase |"))
 if f"| {cv:.2f} |" not in grow:
     fail(f"Cv {cv:.2f} % not in the group run's row: {grow}")
-print(f"check_report: OK (difference {got:+.1f} %, fixture {expected:+.2f} %; Cv {cv:.2f} %)")
+# Table 2 analogue: the lowest held velocity with 80 % out, against the experiment (paper.toml
+# [group_pickup_water]: 20 mm 0.65, 50 mm 0.91 m/s): 20 mm 0.65 (+0.0 %), 50 mm 0.95 (+4.4 %).
+t2 = text.split("## Table 2 analogue", 1)
+if len(t2) != 2:
+    fail("no section 'Table 2 analogue'")
+t2 = t2[1].split("\n## ", 1)[0]
+rows = {}
+for l in t2.splitlines():
+    c = [x.strip() for x in l.strip().strip("|").split("|")]
+    if len(c) == 9 and c[1] == "water":
+        rows[c[2]] = c
+if set(rows) != {"20", "50"}:
+    fail(f"Table 2 rows for 20 and 50 mm expected, got {sorted(rows)}")
+if not rows["20"][5].startswith("0.65 (> 0.60)") or rows["20"][8] != "+0.0 %":
+    fail(f"20 mm family: pick-up '{rows['20'][5]}', error '{rows['20'][8]}'; expected 0.65 (> 0.60), +0.0 %")
+if not rows["50"][5].startswith("0.95 (> 0.85)") or rows["50"][8] != "+4.4 %":
+    fail(f"50 mm family: pick-up '{rows['50'][5]}', error '{rows['50'][8]}'; expected 0.95 (> 0.85), +4.4 %")
+if "mean |error| 2.20 %, max 4.40 %" not in t2:
+    fail("Table 2 summary: expected mean |error| 2.20 %, max 4.40 % (0 and 4.40 %)")
+for name in ["water_20mm_held_0.60", "water_50mm_held_0.95"]:
+    if not any(l.startswith(f"| runs/{name} |") for l in lines):
+        fail(f"run table has no row for runs/{name}")
+print(f"check_report: OK (difference {got:+.1f} %, fixture {expected:+.2f} %; Cv {cv:.2f} %; Table 2 families)")
 PY

@@ -8,6 +8,8 @@ OUT_DIR/runs/<name>/summary.json + series.csv, laid out as coupling/run/Simulati
   single_20mm_unresolved     one 20 mm stone, viscous Newtonian fluid, ramp, unresolved (10 mm cells)
   single_20mm_resolved       the same scene, resolved (2.5 mm cells, 8 per diameter): pairs with the above
   single_75mm_unstable       a slurry run that stopped unstable: no series.csv, no pick-up
+  water_{20,50}mm_held_U     10 kg water groups held at one inlet velocity U for 10 s (Table 2 protocol):
+                             20 mm at 0.60 (not out), 0.65, 0.70; 50 mm at 0.85 (not out), 0.95
 The numbers are plausible (the pair is docs/crosscheck.md's: 0.253 and 0.221 m/s), not computed.
 """
 import csv
@@ -163,6 +165,43 @@ def single_runs(folder_u, folder_r):
                                 1, 1.0, 4, 83.0, 1.8, t_end=3.0), series(1.305))
 
 
+WATER = {"density_kg_m3": 1000.0, "rheology": "newtonian", "viscosity_Pa_s": 0.001}
+
+
+def held_runs(runs):
+    """(d, U, residual at the end, time of 80 % out or None): flow from 1.5 s, held from ~1.8 s, to 11.5 s."""
+    D, h = 0.2, 2.0
+    area = math.pi * D * D / 4
+    for d, U, residual, t_out in [(0.02, 0.60, 0.93, None), (0.02, 0.65, 0.12, 9.5), (0.02, 0.70, 0.04, 6.0),
+                                  (0.05, 0.85, 0.97, None), (0.05, 0.95, 0.10, 8.0)]:
+        n = round(10.0 / (2140.0 * math.pi / 6 * d ** 3))
+        rows = []
+        for k in range(116):
+            t = 0.1 * k
+            u = min(U, max(0.0, 2.0 * (t - 1.5)))
+            res = 1.0 if (t_out is None or t < 2.0) else max(residual, 1.0 - 0.8 * (t - 2.0) / (t_out - 2.0))
+            if t_out is None:
+                res = 1.0 - (1.0 - residual) * min(1.0, max(0.0, (t - 2.0) / 9.5))
+            rows.append(fluid_part(10 * k, t, u, area, 1000.0, 63.0) +
+                        [round(n * res), res, 0.1 * (1 - res), 0.05, round(n * 0.5), 1.9, 100 * k])
+        st = stones(d, mass=10.0)
+        st["density_kg_m3"] = 2140.0
+        inputs = {"run": {"name": "water-group-table2", "end_time_s": 11.5},
+                  "lattice": {"velocity_set": "D3Q19", "collision": "regularized", "dx_m": 0.015, "target_mach": 0.1},
+                  "rans": {"model": "k_epsilon"}, "fluid": WATER, "domain": pipe(D, h),
+                  "inlet": {"law": "ramp", "ramp_start_s": 1.5, "ramp_rate_m_s2": 2.0, "ramp_max_m_s": U,
+                            "profile": "plug"},
+                  "stones": st, "coupling": unresolved_coupling(), "output": {"vtk_every_s": 0.0, "series_every_s": 0.1}}
+        out = event(t_out, U) if t_out is not None else None
+        pickup = {"onset": event(1.9, U), "single_stone_lifted": event(2.0, U), "pump": None,
+                  "group_80_percent_out": out, "stages": []}
+        m1 = 2140.0 * math.pi / 6 * d ** 3
+        name = f"water_{round(1000 * d)}mm_held_{U:.2f}"
+        write_run(os.path.join(runs, name),
+                  summary("water-group-table2", inputs, 0.015, 8.7e-4, [16, 16, 133], "unresolved", d, n * m1, pickup,
+                          rows[-1][9], rows[-1][10], rows[-1][15], 300.0, 1.2, t_end=11.5), rows)
+
+
 def unstable_run(folder):
     inputs = {"run": {"name": "single-75mm"}, "fluid": SLURRY, "domain": pipe(0.3, 1.0),
               "inlet": {"law": "ramp", "ramp_start_s": 0.5, "ramp_rate_m_s2": 0.2},
@@ -183,7 +222,8 @@ def main():
     group_run(os.path.join(runs, "group_30mm_30kg_staircase"))
     single_runs(os.path.join(runs, "single_20mm_unresolved"), os.path.join(runs, "single_20mm_resolved"))
     unstable_run(os.path.join(runs, "single_75mm_unstable"))
-    print(f"report_fixture.py: 4 runs under {runs}")
+    held_runs(runs)
+    print(f"report_fixture.py: 9 runs under {runs}")
     return 0
 
 

@@ -2,6 +2,10 @@
 
 #include <gtest/gtest.h>
 
+#include <cmath>
+#include <stdexcept>
+#include <string>
+
 namespace ballast::dem::test {
 namespace {
 
@@ -37,6 +41,24 @@ TEST(CollisionCounter, CountsStartedStoneContactsOnly) {
   EXPECT_NEAR(w.collisions().rate(w.time_s()), 1.0 / 0.2, 1e-6);
   w.collisions().restartWindow(w.time_s());
   EXPECT_EQ(w.collisions().rate(w.time_s() + 1.0), 0.0);
+}
+
+// A blown-up stone (a NaN from a coupling) stops the step with a runtime_error naming the stone,
+// which a run reports as "unstable" with its last checkpoint, instead of a neighbour grid of
+// undefined size (std::length_error, which ended a run without its summary.json).
+TEST(Removal, NonFiniteStoneStopsTheStepWithItsIndex) {
+  World w = makeWorld();
+  w.setOutletHeight(0.5);
+  w.addStone({0.015, {0, 0, 0.1}, {0, 0, 0}, {}, kBallast});
+  w.addStone({0.015, {0.1, 0, 0.1}, {0, 0, 0}, {}, kBallast});
+  w.addStone({0.015, {0.2, 0, 0.49}, {0, 0, 3.0}, {}, kBallast});  // leaves: the grid is rebuilt
+  w.setExternalForce(1, Eigen::Vector3d(std::nan(""), 0.0, 0.0), Eigen::Vector3d::Zero());
+  try {
+    for (int k = 0; k < 200; ++k) w.step(1e-4);
+    FAIL() << "no error for a stone at NaN";
+  } catch (const std::runtime_error& e) {
+    EXPECT_NE(std::string(e.what()).find("stone 1 has a non-finite position"), std::string::npos) << e.what();
+  }
 }
 
 }  // namespace
