@@ -15,23 +15,32 @@ double S(double r, double x) {
   return 0.5 * (x * std::sqrt(std::max((r - x) * (r + x), 0.0)) + r * r * std::asin(x / r));
 }
 
-// Integral over [x0, min(x1, a)] of k s(x) + b.
-double piece(double r, double a, double x0, double x1, double k, double b) {
+// Integral over [x0, min(x1, a)] of k s(x) + b, given Sa = S(a), Sx0 = S(x0), Sx1 = S(x1).
+double piece(double a, double Sa, double x0, double Sx0, double x1, double Sx1, double k, double b) {
   const double hi = std::min(x1, a);
   if (hi <= x0) return 0.0;
-  return k * (S(r, hi) - S(r, x0)) + b * (hi - x0);
+  return k * ((a < x1 ? Sa : Sx1) - Sx0) + b * (hi - x0);
 }
 
-// Area of the disk inside the quadrant {x <= a, y <= b}.
-double quadrantArea(double r, double a, double b) {
+// Half the chord of the circle at height b (|b| < r), where the line y = b meets it: x = +-xb.
+double halfChord(double r, double b) { return b > -r && b < r ? std::sqrt((r - b) * (r + b)) : 0.0; }
+
+// Area of the disk inside the quadrant {x <= a, y <= b}, from the antiderivative at a and at the
+// chord ends: Sa = S(a), Sxb = S(xb) with xb = halfChord(r, b), Sr = S(r) (S is odd). A grid of
+// corners (a_i, b_j) needs S at its a_i and xb_j only, not six values per corner (ballCellVolumes).
+double quadrantArea(double r, double a, double Sa, double b, double xb, double Sxb, double Sr) {
   if (a <= -r || b <= -r) return 0.0;
   a = std::min(a, r);
-  if (b >= r) return piece(r, a, -r, r, 2.0, 0.0);
-  const double xb = std::sqrt((r - b) * (r + b));  // the chord y = b meets the circle at x = +-xb
+  if (b >= r) return piece(a, Sa, -r, -Sr, r, Sr, 2.0, 0.0);
   // For |x| < xb the column is cut at y = b (length s + b); outside it is whole when b > 0.
-  double area = piece(r, a, -xb, xb, 1.0, b);
-  if (b > 0.0) area += piece(r, a, -r, -xb, 2.0, 0.0) + piece(r, a, xb, r, 2.0, 0.0);
+  double area = piece(a, Sa, -xb, -Sxb, xb, Sxb, 1.0, b);
+  if (b > 0.0) area += piece(a, Sa, -r, -Sr, -xb, -Sxb, 2.0, 0.0) + piece(a, Sa, xb, Sxb, r, Sr, 2.0, 0.0);
   return area;
+}
+
+double quadrantArea(double r, double a, double b) {
+  const double xb = halfChord(r, b);
+  return quadrantArea(r, a, S(r, a), b, xb, S(r, xb), S(r, r));
 }
 
 // Gauss-Legendre nodes and weights on [-1, 1], 12 points (symmetric half; Abramowitz & Stegun
@@ -152,7 +161,7 @@ void ballCellVolumes(const std::array<double, 3>& c, double R, const std::array<
                                    0.7554044083550030, 0.8656312023878318, 0.9445750230732326, 0.9894009349916499};
   static constexpr double gw[8] = {0.1894506104550685, 0.1826034150449236, 0.1691565193950025, 0.1495959888165767,
                                    0.1246289712555339, 0.0951585116824928, 0.0622535239386479, 0.0271524594117541};
-  std::vector<double> corner(std::size_t(nx + 1) * (ny + 1));
+  std::vector<double> corner(std::size_t(nx + 1) * (ny + 1)), Sa(std::size_t(nx + 1));
   for (int k = 0; k < nz; ++k) {
     const double za = std::max(double(lo[2] + k) - c[2], -R), zb = std::min(double(lo[2] + k + 1) - c[2], R);
     if (!(zb > za)) continue;
@@ -162,9 +171,13 @@ void ballCellVolumes(const std::array<double, 3>& c, double R, const std::array<
     for (int n = 0; n < 8; ++n)
       for (double t : {-gx[n], gx[n]}) {
         const double phi = m + h * t, r = R * std::cos(phi), w = gw[n] * h * r;  // dz = R cos(phi) dphi
-        for (int j = 0; j <= ny; ++j)
+        const double Sr = S(r, r);
+        for (int i = 0; i <= nx; ++i) Sa[std::size_t(i)] = S(r, lo[0] + i - c[0]);
+        for (int j = 0; j <= ny; ++j) {
+          const double b = lo[1] + j - c[1], xb = halfChord(r, b), Sxb = S(r, xb);
           for (int i = 0; i <= nx; ++i)
-            corner[std::size_t(j) * (nx + 1) + i] = quadrantArea(r, lo[0] + i - c[0], lo[1] + j - c[1]);
+            corner[std::size_t(j) * (nx + 1) + i] = quadrantArea(r, lo[0] + i - c[0], Sa[std::size_t(i)], b, xb, Sxb, Sr);
+        }
         for (int j = 0; j < ny; ++j)
           for (int i = 0; i < nx; ++i) {
             const std::size_t a = std::size_t(j) * (nx + 1) + i, b = a + std::size_t(nx + 1);
