@@ -53,6 +53,7 @@ class FluidImpl final : public Fluid {
       t.nuMolecular = rans_->nuMolecular();
       if constexpr (Relaxation::needsState)
         rans_->setViscosityLaw([v = kernel_.relaxation.viscosity](double sigma) { return v.nuAtStress(sigma); });
+      if constexpr (volumeAveraged) rans_->setVoidFraction(eps_.data());
       rans_->initialize(0.0);
     }
   }

@@ -3,6 +3,8 @@
 #include <algorithm>
 #include <cmath>
 #include <limits>
+#include <stdexcept>
+#include <string>
 
 #include "lbm/grid/Halo.h"
 
@@ -10,6 +12,7 @@ namespace ballast::lbm {
 
 namespace {
 constexpr double kFloor = 1e-14, epsFloor = 1e-20;
+constexpr int maxSubSteps = 1000;
 constexpr int axisStep[6][3] = {{-1, 0, 0}, {1, 0, 0}, {0, -1, 0}, {0, 1, 0}, {0, 0, -1}, {0, 0, 1}};
 
 int axisSlot(const int c[3]) {
@@ -108,7 +111,14 @@ double KEpsilonTransport::maxCoefficient(const CellFlags& flags) const {
 void KEpsilonTransport::update(const CellFlags& flags, PlaneExchange& halo) {
   fillGhosts(halo);
   // Every block takes the same number of sub-steps (the largest any block needs).
-  const int n = std::max(1, int(std::ceil(halo.maxOverBlocks(maxCoefficient(flags)) / 0.9)));
+  const double coefficient = halo.maxOverBlocks(maxCoefficient(flags));
+  // A blown-up flow (NaN, or a coefficient asking for more sub-steps than a run could take) stops
+  // here; Simulation reports it as unstable with its last checkpoint.
+  if (!(coefficient <= 0.9 * maxSubSteps))
+    throw std::runtime_error("k-epsilon transport: explicit coefficient " + std::to_string(coefficient) +
+                             " (allowed <= " + std::to_string(0.9 * maxSubSteps) +
+                             ", i.e. " + std::to_string(maxSubSteps) + " sub-steps): the flow has blown up");
+  const int n = std::max(1, int(std::ceil(coefficient / 0.9)));
   for (int s = 0; s < n; ++s) {
     if (s > 0) fillGhosts(halo);
     subStep(flags, 1.0 / n);
@@ -242,7 +252,11 @@ void KEpsilonTransport::wallFunction() {
     if (mag <= 1e-14) continue;
     const double manhattan = std::abs(wc.n[0]) + std::abs(wc.n[1]) + std::abs(wc.n[2]);
     const double us = std::clamp(mag - ws.tauOverRho * halfLink / (manhattan * (nuMol_[i] + nuT_[i])), 0.0, mag);
-    for (int a = 0; a < 3; ++a) slip[w][a] = ut[a] * (us / mag);
+    // u_t, u_s and the log law are interstitial; the lattice carries the superficial velocity eps u
+    // (Guo & Zhao 2002), so its wall moves at eps u_s. Moved at u_s, a cell with stones was driven
+    // towards u / eps, then u / eps^2, ...: the water groups blew up at the wall (docs/unresolved.md).
+    const double e = voidFraction_ ? voidFraction_[i] : 1.0;
+    for (int a = 0; a < 3; ++a) slip[w][a] = e * ut[a] * (us / mag);
   }
   for (std::size_t l = 0; l < linkCell_.size(); ++l)
     for (int a = 0; a < 3; ++a) linkSlip_[3 * l + std::size_t(a)] = linkCell_[l] >= 0 ? slip[std::size_t(linkCell_[l])][a] : 0.0;

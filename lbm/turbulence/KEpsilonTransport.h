@@ -57,6 +57,9 @@ class KEpsilonTransport {
   // wall shear stress, not at the cell's resolved shear rate, which a coarse cell underestimates
   // (a shear-thinning wall layer would look laminar). Unset: the cell's viscosity (Newtonian).
   void setViscosityLaw(std::function<double(double)> nuAtStress) { nuAtStress_ = std::move(nuAtStress); }
+  // The fluid volume fraction per cell of a volume-averaged fluid (null: 1 everywhere); the
+  // velocities observed here are interstitial, the lattice's superficial (wallFunction).
+  void setVoidFraction(const double* eps) { voidFraction_ = eps; }
 
   // Uniform k, eps from the inlet intensity and length scale at the velocity u (lattice units).
   void initialize(double u);
@@ -124,6 +127,7 @@ class KEpsilonTransport {
   std::vector<double> linkSlip_;               // per wall link, x y z
   std::vector<double> nuWall_;                 // per wall cell: viscosity at the wall stress (last update; 0: none yet)
   double kIn_ = 0.0, epsIn_ = 0.0;
+  const double* voidFraction_ = nullptr;
   std::function<double(double)> nuAtStress_;
   RansStatistics stats_;
 };
