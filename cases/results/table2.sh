@@ -5,23 +5,32 @@
 # The pick-up velocity of a size is the lowest velocity that carried 80 % of the mass out
 # (`ballast report`, section "Table 2 analogue"). 5-10 min per run on 2 cores (the 10 mm group,
 # 8925 stones, is left out: hours).
-#   sh cases/results/table2.sh [OUT] [SIZES]    (default out/table2, "20 50 30 40")
-# One sweep folder per size and velocity list: the report gathers a size's runs from all of them.
+#   sh cases/results/table2.sh [OUT] [SIZES]    (default out/table2, "20 50 30 40"; writes docs/table2.md)
 set -eu
 cd "$(dirname "$0")/../.."
 out=${1:-out/table2}
 sizes=${2:-20 50 30 40}
 for d in $sizes; do
   case $d in
-    10) us=0.45,0.5,0.55 ;;   # experiment 0.52 m/s
-    20) us=0.7,0.75,0.8 ;;    # 0.65 (0.6 and 0.65 did not carry the group out either)
-    30) us=0.75,0.8,0.85 ;;   # 0.77
-    40) us=0.8,0.85,0.9 ;;    # 0.85
-    50) us=1.05,1.15,1.25 ;;  # 0.91 (0.85, 0.9 and 0.95 did not carry the group out)
+    10) us="0.45 0.5 0.55" ;;                   # experiment 0.52 m/s
+    20) us="0.6 0.65 0.7 0.75 0.8 0.9 1.0" ;;   # 0.65
+    30) us="0.75 0.8 0.85 0.95 1.05" ;;         # 0.77
+    40) us="0.8 0.85 0.9 1.0 1.1" ;;            # 0.85
+    50) us="0.85 0.9 0.95 1.05 1.15 1.25" ;;    # 0.91
     *) echo "table2.sh: no velocities for $d mm" >&2; exit 2 ;;
   esac
-  ./build/ballast sweep cases/unresolved/water_group_table2.toml --set stones.diameter_m=$(echo "$d" | awk "{print \$1 / 1000}") \
-    --vary inlet.ramp_max_m_s=$us --out "$out/d${d}mm_u$(echo "$us" | tr , _)"
+  for u in $us; do  # one sweep folder per run: a longer list only adds runs
+    ./build/ballast sweep cases/unresolved/water_group_table2.toml --set stones.diameter_m=$(echo "$d" | awk "{print \$1 / 1000}") \
+      --vary inlet.ramp_max_m_s=$u --out "$out/d${d}mm_u$u"
+  done
 done
 ./build/ballast report "$out"
-echo "report: $out/report.md"
+rm -rf docs/table2 && mkdir -p docs/table2
+cp "$out"/report/*.png docs/table2/
+{
+  echo "# Table 2 analogue: the water experiment by the paper's protocol (reproduce: \`sh cases/results/table2.sh\`)"
+  echo
+  echo "Sizes run: $sizes mm. Discussion: docs/unresolved.md, \"The water experiment by the paper's protocol\"."
+  tail -n +2 "$out/report.md" | sed -e 's|(report/|(table2/|g'
+} > docs/table2.md
+echo "report: $out/report.md, docs/table2.md"

@@ -420,16 +420,26 @@ def figure_8_9(run, paper, folder):
     return path, None
 
 
+def terminal_velocity(d, rho_b, rho_f, mu, g=9.81):
+    """Settling velocity of one sphere in still fluid by the paper's drag law (Eqs. 6-8, eps = 1)."""
+    v = 0.1
+    for _ in range(200):
+        re = rho_f * d * v / mu
+        cd = 24.0 / re if re <= 0.5 else (24.0 * (1.0 + 0.15 * re ** 0.687) / re if re <= 1000.0 else 0.44)
+        v = 0.5 * v + 0.5 * math.sqrt(4.0 / 3.0 * g * d * (rho_b - rho_f) / (rho_f * cd))
+    return v
+
+
 def figure_10(runs, paper, folder):
     stone_runs = [r for r in runs if r.has_stones and r.d_mm is not None and r.kind in ("single", "group")]
     for r in stone_runs:
         _ = r.series  # the highest inlet velocity, for the runs that did not pick up
     stone_runs = [r for r in stone_runs if r.pickup() is not None or r.max_inlet is not None]
+    fluids = [f for f in ("slurry", "water") if any(r.fluid == f for r in stone_runs)]
+    fluids += sorted({r.fluid for r in stone_runs} - set(fluids))
     families = held_families(stone_runs)
     held = {id(r) for rs in families.values() for r in rs}
     stone_runs = [r for r in stone_runs if id(r) not in held]
-    fluids = [f for f in ("slurry", "water") if any(r.fluid == f for r in stone_runs)]
-    fluids += sorted({r.fluid for r in stone_runs} - set(fluids))
     if not fluids:
         return None, ("Fig. 10 analogue: no run with stones that has a pick-up velocity or a highest inlet "
                       "velocity: no figure.")
@@ -477,6 +487,13 @@ def figure_10(runs, paper, folder):
             if g:
                 ax.plot([a for a, _, _ in g], [b for _, b, _ in g], "kP:", ms=9,
                         label="paper: group, 30 kg (Fig. 10)")
+        water_held = [rs[0] for (route, f, *_), rs in families.items() if f == "water"]
+        if fluid == "water" and water_held:
+            r0 = water_held[0]
+            if r0.rho_b and r0.fluid_density and r0.viscosity:
+                ds = [10.0 + 2.0 * k for k in range(21)]
+                ax.plot(ds, [terminal_velocity(d / 1000.0, r0.rho_b, r0.fluid_density, r0.viscosity) for d in ds], ":",
+                        color="C2", label=f"one stone's settling velocity, Eqs. 6-8 (rho_b {r0.rho_b:g})")
         if fluid == "water" and wt:
             e = paper_pairs(wt, "diameters_mm", "experiment_m_s")
             p = paper_pairs(wt, "diameters_mm", "paper_simulation_m_s")
