@@ -3,12 +3,12 @@
 //   structure of arrays, f[q * cellCount + cell], cell = (z * sy + y) * sx + x over the block
 //   including its ghost layer. Two such arrays (source and destination) are kept and swapped
 //   after every fused stream-collide step ("two-lattice" A/B scheme, pull streaming).
-//   Bytes moved per fluid cell and step: Q * sizeof(T) read + Q * sizeof(T) written
-//   (D3Q19 double: 304 B; plus the 1-byte cell flag, and 8 B shear-rate state with a
-//   power-law fluid, read and written).
+//   Bytes moved per fluid cell and step: Q * sizeof(T) read, Q * sizeof(T) written and, since
+//   the kernel stores ordinarily, Q * sizeof(T) read for the write-allocate (D3Q19 double:
+//   457 B with the 1-byte cell flag; Fluid::bytesPerCellUpdate adds the per-cell state of the
+//   enabled physics; docs/performance.md).
 //   The distance between two directions (stride) is cellCount rounded up to a whole number of
-//   64-byte lines, so that cell i of every direction sits at the same offset in its cache line;
-//   the stream-collide kernel then writes whole lines with non-temporal stores (no write-allocate).
+//   64-byte lines, so that cell i of every direction sits at the same offset in its cache line.
 #include <cstddef>
 #include <memory>
 #include <new>
