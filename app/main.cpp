@@ -2,10 +2,15 @@
 // `ballast drag --re 1,10,100 --cells-per-diameter 8,16 --n 1,0.5 --out DIR` (resolved drag table),
 // `ballast sweep CASE.toml --vary key=v1,v2 [--vary ...] --out DIR` (a family of scenes, resumable),
 // `ballast report DIR` (Markdown + PNG report of the runs under DIR, tools/report/report.py).
+// Built a second time as `ballast-mpi` (BALLAST_WITH_MPI, where OpenMPI is found): under
+// `mpirun -np N ballast-mpi run CASE` the fluid is split along the pipe axis into N blocks.
 #include <CLI/CLI.hpp>
 
+#include <array>
 #include <chrono>
 #include <cstdlib>
+#include <functional>
+#include <memory>
 #include <sys/wait.h>
 #include <unistd.h>
 #include <cstdio>
@@ -21,6 +26,11 @@
 #include "coupling/scene/Derived.h"
 #include "coupling/scene/Scene.h"
 #include "lbm/io/FluidVtk.h"
+#ifdef BALLAST_WITH_MPI
+#include <mpi.h>
+
+#include "lbm/parallel/MpiPlaneExchange.h"
+#endif
 
 using namespace ballast;
 namespace fs = std::filesystem;
@@ -127,9 +137,36 @@ int check(const coupling::Scene& s) {
   return 0;
 }
 
-}  // namespace
+// The MPI ranks of this process: size 1 without MPI. `decompose` splits the pipe axis over them.
+struct Ranks {
+  int rank = 0, size = 1;
+  coupling::Decompose decompose;
+};
 
-int main(int argc, char** argv) {
+Ranks mpiRanks() {
+  Ranks r;
+#ifdef BALLAST_WITH_MPI
+  MPI_Comm_rank(MPI_COMM_WORLD, &r.rank);
+  MPI_Comm_size(MPI_COMM_WORLD, &r.size);
+  if (r.size > 1)
+    r.decompose = [n = r.size](std::array<bool, 3> periodic) -> lbm::HaloPtr {
+      return std::make_shared<lbm::MpiPlaneExchange>(MPI_COMM_WORLD, std::array<int, 3>{1, 1, n}, periodic);
+    };
+#endif
+  return r;
+}
+
+// An error one rank met alone (a piece it could not write) would leave the others waiting in the
+// next exchange: on several ranks it ends the whole job.
+int stopAll(const Ranks& ranks, int code) {
+#ifdef BALLAST_WITH_MPI
+  if (ranks.size > 1) MPI_Abort(MPI_COMM_WORLD, code);
+#endif
+  (void)ranks;
+  return code;
+}
+
+int cli(int argc, char** argv, const Ranks& ranks) {
   CLI::App app{"ballast: pick-up velocity of coarse ballast in vertical slurry pipes (LBM + DEM)"};
   app.require_subcommand(1);
   std::string casePath, outDir = "out", restartDir;
@@ -182,6 +219,11 @@ int main(int argc, char** argv) {
   report->add_option("--paper", paperToml, "paper reference values (default: ../shared/reference/paper.toml)");
 
   CLI11_PARSE(app, argc, argv);
+  if (ranks.size > 1 && !run->parsed()) {
+    if (ranks.rank == 0) std::fprintf(stderr, "ballast: error: only `run` uses several MPI ranks (%d here); run the "
+                                              "other subcommands with plain `ballast`\n", ranks.size);
+    return 2;
+  }
   try {
     if (sweep->parsed()) {
       coupling::SweepOptions o;
@@ -229,7 +271,7 @@ int main(int argc, char** argv) {
       return check(coupling::readScene(reader));
     }
     coupling::RunOptions opt;
-    opt.quiet = quiet;
+    opt.quiet = quiet || ranks.rank != 0;
     coupling::Scene scene;
     if (!restartDir.empty()) {
       opt.out = restartDir;
@@ -241,23 +283,38 @@ int main(int argc, char** argv) {
       auto reader = coupling::CaseReader::fromFile(casePath, overrides);
       scene = coupling::readScene(reader);
     }
-    coupling::Simulation sim(std::move(scene), opt);
+    coupling::Simulation sim(std::move(scene), opt, ranks.decompose);
     const auto r = sim.run();
-    if (r.exitCode != 0) std::fprintf(stderr, "ballast: %s\n", r.message.c_str());
-    else if (!quiet) {
+    if (r.exitCode != 0) {
+      if (ranks.rank == 0) std::fprintf(stderr, "ballast: %s\n", r.message.c_str());
+    } else if (!opt.quiet) {
       std::printf("done: %s/summary.json, VTK series %s/series.pvd (report: ballast report %s)\n", opt.out.string().c_str(),
                   opt.out.string().c_str(), opt.out.string().c_str());
       if (sim.stones()) std::printf("%s", sim.pickUpReport().c_str());
     }
     return r.exitCode;
-  } catch (const coupling::CaseError& e) {
-    std::fprintf(stderr, "ballast: error: %s\n", e.what());
+  } catch (const coupling::CaseError& e) {  // every rank reads the same case: all of them stop here
+    if (ranks.rank == 0) std::fprintf(stderr, "ballast: error: %s\n", e.what());
     return 2;
   } catch (const coupling::OutputError& e) {
     std::fprintf(stderr, "ballast: output error: %s\n", e.what());
-    return 4;
+    return stopAll(ranks, 4);
   } catch (const std::exception& e) {
     std::fprintf(stderr, "ballast: error: %s\n", e.what());
-    return 1;
+    return stopAll(ranks, 1);
   }
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+#ifdef BALLAST_WITH_MPI
+  MPI_Init(&argc, &argv);
+  const Ranks ranks = mpiRanks();
+  const int rc = cli(argc, argv, ranks);
+  MPI_Finalize();
+  return rc;
+#else
+  return cli(argc, argv, mpiRanks());
+#endif
 }

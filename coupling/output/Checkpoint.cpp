@@ -92,6 +92,7 @@ void writeCheckpoint(const std::filesystem::path& path, const CheckpointData& d)
     bool ok = writeScalar(file.id, "steps", H5T_NATIVE_INT64, d.steps) &&
               writeScalar(file.id, "time_s", H5T_NATIVE_DOUBLE, d.time_s) &&
               writeScalar(file.id, "series_rows", H5T_NATIVE_INT64, d.seriesRows) &&
+              writeScalar(file.id, "blocks", H5T_NATIVE_INT64, d.blocks) &&
               writeString(file.id, "scene_toml", d.sceneToml) && writeVector(file.id, "fluid_state", d.fluid);
     if (d.world) {
       Handle group{H5Gcreate2(file.id, "dem", H5P_DEFAULT, H5P_DEFAULT, H5P_DEFAULT), H5Gclose};
@@ -118,6 +119,7 @@ CheckpointData readCheckpoint(const std::filesystem::path& path) {
   d.time_s = readScalar<double>(file.id, "time_s", H5T_NATIVE_DOUBLE, p);
   d.seriesRows = readScalar<std::int64_t>(file.id, "series_rows", H5T_NATIVE_INT64, p);
   d.sceneToml = readString(file.id, "scene_toml", p);
+  if (H5Lexists(file.id, "blocks", H5P_DEFAULT) > 0) d.blocks = readScalar<std::int64_t>(file.id, "blocks", H5T_NATIVE_INT64, p);
   d.fluid = readVector(file.id, "fluid_state", p);
   if (H5Lexists(file.id, "dem", H5P_DEFAULT) > 0) {
     Handle group{H5Gopen2(file.id, "dem", H5P_DEFAULT), H5Gclose};

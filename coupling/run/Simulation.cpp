@@ -15,6 +15,7 @@
 #include "coupling/analysis/Stages.h"
 #include "coupling/output/AtomicFile.h"
 #include "coupling/output/Checkpoint.h"
+#include "coupling/output/PieceSummary.h"
 #include "dem/io/ParticleVtk.h"
 #include "lbm/io/FluidVtk.h"
 
@@ -76,14 +77,18 @@ std::int64_t Simulation::interval(double every_s, double dt) {
   return std::max<std::int64_t>(1, std::llround(every_s / dt));
 }
 
-Simulation::Simulation(Scene scene, RunOptions options)
+Simulation::Simulation(Scene scene, RunOptions options, const Decompose& decompose)
     : scene_(std::move(scene)), derived_(derive(scene_)), options_(std::move(options)), series_(seriesColumns(scene_)),
       pvd_(options_.out / "series.pvd") {
   prepareOutputDirectory(options_.out);
   if (scene_.output.vtkEvery_s > 0.0) prepareOutputDirectory(options_.out / "vtk");
   geometry_ = makeGeometry(scene_, derived_);
-  const auto& n = derived_.cells;
-  fluid_ = lbm::makeFluid(derived_.model, *geometry_, lbm::Block({n[0], n[1], n[2]}));
+  const std::array<int, 3> n{derived_.cells[0], derived_.cells[1], derived_.cells[2]};
+  if (decompose) halo_ = decompose(geometry_->periodic());
+  if (blocks() > 1 && scene_.stones.enabled)
+    throw CaseError("[stones] on " + std::to_string(blocks()) + " MPI ranks: stones across ranks are not implemented "
+                    "yet (docs/scaling.md); run scenes with stones on one rank (plain `ballast run`)");
+  fluid_ = lbm::makeFluid(derived_.model, *geometry_, halo_ ? halo_->blockOf(halo_->rank(), n) : lbm::Block(n), halo_);
   fluid_->initialize([](std::array<int, 3>, double& rho, std::array<double, 3>& u) {
     rho = 1.0;
     u = {0.0, 0.0, 0.0};
@@ -92,6 +97,7 @@ Simulation::Simulation(Scene scene, RunOptions options)
   for (int z = 0; z < b.size[2]; ++z)
     for (int y = 0; y < b.size[1]; ++y)
       for (int x = 0; x < b.size[0]; ++x) fluidCells_ += fluid_->flags()[b.index(x, y, z)] == lbm::CellType::Fluid;
+  fluidCells_ = std::size_t(sumOverBlocks(double(fluidCells_)));
   const double dt = derived_.units.dt;
   seriesInterval_ = scene_.output.seriesEvery_s > 0.0 ? interval(scene_.output.seriesEvery_s, dt)
                                                       : std::max<std::int64_t>(1, derived_.steps / 200);
@@ -99,7 +105,14 @@ Simulation::Simulation(Scene scene, RunOptions options)
   checkpointInterval_ = interval(scene_.output.checkpointEvery_s, dt);
   std::optional<CheckpointData> checkpoint;
   if (options_.restart) {
-    checkpoint = readCheckpoint(options_.out / "checkpoint.h5");
+    checkpoint = readCheckpoint(checkpointPath());
+    if (checkpoint->blocks != blocks())
+      throw OutputError(checkpointPath().string() + ": written by a run on " + std::to_string(checkpoint->blocks) +
+                        " block(s) (MPI ranks), this one has " + std::to_string(blocks()) + ": restart with mpirun -np " +
+                        std::to_string(checkpoint->blocks));
+    if (maxOverBlocks(double(checkpoint->steps)) != -maxOverBlocks(-double(checkpoint->steps)))
+      throw OutputError((options_.out / "checkpoint*.h5").string() + ": the blocks' checkpoint files hold different "
+                        "steps (a run stopped while writing them): no consistent restart point");
     // The populations are in the lattice units of the checkpoint's dt. A dt taken from
     // lattice.target_mach moves when an override changes the peak inlet velocity (a longer
     // run.end_time_s under a ramp): refused, not silently reinterpreted.
@@ -153,10 +166,16 @@ void Simulation::sample() {
   const auto& b = fluid_->block();
   const double toKgS = units.rho * units.dx * units.dx * units.dx / units.dt;  // lattice mass flux -> kg/s
   const auto stats = lbm::fluidStatistics(*fluid_);
-  std::vector<double> row = {double(fluid_->steps()), time(), scene_.inlet(time()), fluid_->massFluxZ(0) * toKgS,
-                             fluid_->massFluxZ(b.size[2] - 1) * toKgS,
-                             fluid_->totalMass() * units.rho * std::pow(units.dx, 3),
-                             units.velocityToSI(stats.maxSpeed), double(stats.atFloor), double(stats.atCap)};
+  // The flux through the global inlet and outlet planes (local z of this block, if it holds them).
+  auto fluxZ = [&](int zGlobal) {
+    const int z = zGlobal - b.origin[2];
+    return sumOverBlocks(z >= 0 && z < b.size[2] ? fluid_->massFluxZ(z) : 0.0) * toKgS;
+  };
+  std::vector<double> row = {double(fluid_->steps()), time(), scene_.inlet(time()), fluxZ(0),
+                             fluxZ(derived_.cells[2] - 1),
+                             sumOverBlocks(fluid_->totalMass()) * units.rho * std::pow(units.dx, 3),
+                             units.velocityToSI(maxOverBlocks(stats.maxSpeed)), sumOverBlocks(double(stats.atFloor)),
+                             sumOverBlocks(double(stats.atCap))};
   if (stones_) {
     const StoneSample s = stones_->sample();
     row.insert(row.end(), {s.inPipe, s.residualMassFraction, s.meanVz_m_s, s.stdVz_m_s, s.lifted, s.maxHeight_m,
@@ -165,13 +184,31 @@ void Simulation::sample() {
   series_.add(row);
 }
 
+// One .vti, or on several blocks one .vti piece per block and the .pvti that joins them
+// (coupling/output/PieceSummary.h), written by block 0 once every piece exists.
 void Simulation::writeVtk() {
   char name[64];
-  std::snprintf(name, sizeof name, "vtk/fluid_%08lld.vti", (long long)fluid_->steps());
-  auto image = lbm::fluidToVtk(*fluid_, derived_.units);
-  vtkNew<vtkXMLImageDataWriter> writer;
-  writeVtkAtomically(options_.out / name, *writer, image);
-  pvd_.add(time(), 0, name);
+  std::snprintf(name, sizeof name, "vtk/fluid_%08lld", (long long)fluid_->steps());
+  const std::string base = name;
+  if (blocks() == 1) {
+    vtkNew<vtkXMLImageDataWriter> writer;
+    writeVtkAtomically(options_.out / (base + ".vti"), *writer, lbm::fluidToVtk(*fluid_, derived_.units));
+    pvd_.add(time(), 0, base + ".vti");
+  } else {
+    const std::array<int, 3> whole{derived_.cells[0], derived_.cells[1], derived_.cells[2]};
+    auto piece = lbm::fluidToVtk(*fluid_, derived_.units, halo_.get(), whole);  // collective: shared planes
+    auto pieceFile = [&](int r) { return base + "_b" + std::to_string(r) + ".vti"; };
+    vtkNew<vtkXMLImageDataWriter> writer;
+    writeVtkAtomically(options_.out / pieceFile(halo_->rank()), *writer, piece);
+    sumOverBlocks(0.0);  // every piece exists before the summary names it
+    if (root()) {
+      std::vector<ImagePiece> pieces;
+      for (int r = 0; r < blocks(); ++r)
+        pieces.push_back({halo_->blockOf(r, whole), fs::path(pieceFile(r)).filename().string()});
+      writePieceSummary(options_.out / (base + ".pvti"), *piece, pieces, whole);
+      pvd_.add(time(), 0, base + ".pvti");
+    }
+  }
   if (stones_) {
     std::snprintf(name, sizeof name, "vtk/stones_%08lld.vtp", (long long)fluid_->steps());
     vtkNew<vtkXMLPolyDataWriter> stoneWriter;
@@ -180,12 +217,17 @@ void Simulation::writeVtk() {
   }
 }
 
+fs::path Simulation::checkpointPath() const {
+  return options_.out / (root() ? std::string("checkpoint.h5") : "checkpoint.b" + std::to_string(halo_->rank()) + ".h5");
+}
+
 void Simulation::writeCheckpoint() {
-  series_.flush(options_.out / "series.csv");
+  if (root()) series_.flush(options_.out / "series.csv");
   CheckpointData d;
   d.steps = fluid_->steps();
   d.time_s = time();
   d.seriesRows = std::int64_t(series_.rows());
+  d.blocks = blocks();
   d.sceneToml = scene_.resolvedToml;
   d.fluid = fluid_->saveState();
   if (stones_) {
@@ -194,7 +236,7 @@ void Simulation::writeCheckpoint() {
     const auto c = coupling_ ? coupling_->exportState() : resolved_->exportState();
     d.coupling.insert(d.coupling.end(), c.begin(), c.end());
   }
-  coupling::writeCheckpoint(options_.out / "checkpoint.h5", d);
+  coupling::writeCheckpoint(checkpointPath(), d);
   lastCheckpointStep_ = d.steps;
 }
 
@@ -208,8 +250,10 @@ void Simulation::restartFromCheckpoint(const CheckpointData& d) {
     else resolved_->importState(state);
   }
   series_.load(options_.out / "series.csv", std::size_t(d.seriesRows));
-  pvd_.load();
-  pvd_.truncateAfter(d.time_s);
+  if (root()) {
+    pvd_.load();
+    pvd_.truncateAfter(d.time_s);
+  }
   lastCheckpointStep_ = d.steps;
 }
 
@@ -232,7 +276,19 @@ std::optional<std::string> Simulation::checkHealth() {
   const double uMax = 0.5;  // lattice units: |u| > 0.5 (Mach 0.87) means the run is lost
   const auto bad = fluid_->findInstability(0.5, 2.0, uMax);
   const auto stone = bad ? std::nullopt : stoneInstability(uMax * derived_.units.dx / derived_.units.dt);
+  if (blocks() > 1) {  // every block stops with the message of the first block that found a problem
+    const int none = blocks();
+    const int first = int(-maxOverBlocks(-double(bad || stone ? halo_->rank() : none)));
+    if (first == none) return std::nullopt;
+    const auto local = halo_->rank() == first ? healthMessage(bad, stone) : std::string();
+    return halo_->broadcast(local, first);
+  }
   if (!bad && !stone) return std::nullopt;
+  return healthMessage(bad, stone);
+}
+
+std::string Simulation::healthMessage(const std::optional<lbm::Instability>& bad,
+                                      const std::optional<std::string>& stone) const {
   const double dx = derived_.units.dx;
   std::ostringstream s;
   s << "unstable at step " << fluid_->steps() << " (t = " << time() << " s): ";
@@ -244,13 +300,15 @@ std::optional<std::string> Simulation::checkHealth() {
   } else {
     s << *stone;
   }
+  if (blocks() > 1) s << " (block " << halo_->rank() << " of " << blocks() << ")";
   if (lastCheckpointStep_ >= 0)
-    s << "; the last good checkpoint (step " << lastCheckpointStep_ << ") is " << (options_.out / "checkpoint.h5").string();
+    s << "; the last good checkpoint (step " << lastCheckpointStep_ << ") is " << (options_.out / "checkpoint.h5").string()
+      << (blocks() > 1 ? " with one checkpoint.bN.h5 per further block" : "");
   return s.str();
 }
 
 void Simulation::progress(bool final) {
-  if (options_.quiet) return;
+  if (options_.quiet || !root()) return;
   const auto now = Clock::now();
   if (!final && now - lastProgress_ < std::chrono::seconds(2)) return;
   lastProgress_ = now;
@@ -266,6 +324,16 @@ void Simulation::progress(bool final) {
 
 void Simulation::writeSummary(const RunResult& r) {
   using nlohmann::json;
+  json rans(nullptr);  // reduced over the blocks, so every block takes part before block 0 writes
+  if (const lbm::KEpsilonTransport* t = fluid_->rans()) {
+    const lbm::RansStatistics& st = t->statistics();
+    const double wallCells = sumOverBlocks(double(st.wallCells));
+    rans = {{"eddy_viscosity_max_m2_s", derived_.units.viscosityToSI(maxOverBlocks(st.nuTMax))},
+            {"cells_at_eddy_viscosity_cap", sumOverBlocks(double(st.cellsAtCap))},
+            {"wall_y_star_mean", wallCells > 0 ? sumOverBlocks(st.yPlusMean * double(st.wallCells)) / wallCells : 0.0},
+            {"transport_substeps", st.subSteps}};
+  }
+  if (!root()) return;
   const auto& d = derived_;
   const auto& n = d.cells;
   json j;
@@ -278,6 +346,7 @@ void Simulation::writeSummary(const RunResult& r) {
                   {"dt_s", d.units.dt},
                   {"cells", {n[0], n[1], n[2]}},
                   {"fluid_cells", fluidCells_},
+                  {"blocks", blocks()},
                   {"steps", d.steps},
                   {"max_inlet_lattice_velocity", d.uMaxLattice},
                   {"max_mach", d.mach},
@@ -325,13 +394,7 @@ void Simulation::writeSummary(const RunResult& r) {
     if (coupling_) results["cells_at_void_fraction_minimum"] = coupling_->voidFraction().clampedCells();
     results["pickup"] = pickUpJson();
   }
-  if (const lbm::KEpsilonTransport* t = fluid_->rans()) {
-    const lbm::RansStatistics& st = t->statistics();
-    results["rans"] = {{"eddy_viscosity_max_m2_s", derived_.units.viscosityToSI(st.nuTMax)},
-                       {"cells_at_eddy_viscosity_cap", st.cellsAtCap},
-                       {"wall_y_star_mean", st.yPlusMean},
-                       {"transport_substeps", st.subSteps}};
-  }
+  if (!rans.is_null()) results["rans"] = rans;
   j["results"] = results;
   const double mlups = stepSeconds_ > 0 ? double(fluidCells_) * double(stepsThisRun_) / stepSeconds_ / 1e6 : 0.0;
   j["performance"] = {{"wall_time_s", std::chrono::duration<double>(Clock::now() - start_).count()},
@@ -418,15 +481,16 @@ RunResult Simulation::run() {
       if (s % seriesInterval_ == 0 || s == derived_.steps) sample();
       if (vtkInterval_ > 0 && s % vtkInterval_ == 0) writeVtk();
       if (checkpointInterval_ > 0 && s % checkpointInterval_ == 0) writeCheckpoint();
-      if (Clock::now() - lastFlush_ > std::chrono::seconds(10)) {
+      if (root() && Clock::now() - lastFlush_ > std::chrono::seconds(10)) {
         series_.flush(options_.out / "series.csv");
         lastFlush_ = Clock::now();
       }
       progress(false);
     }
     progress(true);
-    series_.flush(options_.out / "series.csv");
+    if (root()) series_.flush(options_.out / "series.csv");
   } catch (const OutputError& e) {
+    if (blocks() > 1) throw;  // met by this block alone: the caller ends every block (app/main.cpp)
     result = {4, "output_error", e.what()};
   } catch (const std::runtime_error& e) {  // a stone left the grid, a DEM step was refused, ...
     result = {3, "unstable", "at step " + std::to_string(fluid_->steps()) + " (t = " + std::to_string(time()) +

@@ -2,8 +2,10 @@
 // Runs a scene: the time loop with its inlet law, health checks, time series, VTK output,
 // checkpoints, progress line and the final summary.json. Exit codes: 0 done, 3 unstable,
 // 4 output error (bad input is refused before a Simulation exists).
+#include <array>
 #include <chrono>
 #include <filesystem>
+#include <functional>
 #include <memory>
 #include <optional>
 #include <string>
@@ -28,6 +30,12 @@ struct RunOptions {
   bool restart = false;  // continue from out/checkpoint.h5
 };
 
+// A run over several blocks (MPI ranks, app/main.cpp under mpirun): given the geometry's periodic
+// axes, the exchange with the other blocks (lbm/grid/PlaneExchange.h). Empty: one block. Every
+// block runs its part of the fluid; block 0 writes the series, the summary and the .pvd, each
+// block its .vti piece and its checkpoint file. Scenes with [stones] run on one block only.
+using Decompose = std::function<lbm::HaloPtr(std::array<bool, 3> periodic)>;
+
 struct RunResult {
   int exitCode = 0;
   std::string status;   // "completed", "unstable"
@@ -39,7 +47,7 @@ Scene restartScene(const std::filesystem::path& dir, const std::vector<std::stri
 
 class Simulation {
  public:
-  Simulation(Scene scene, RunOptions options);
+  Simulation(Scene scene, RunOptions options, const Decompose& decompose = {});
   RunResult run();
 
   const lbm::Fluid& fluid() const { return *fluid_; }
@@ -62,12 +70,19 @@ class Simulation {
   nlohmann::json pickUpJson() const;
   std::optional<std::string> stoneInstability(double uMax_m_s) const;
   std::optional<std::string> checkHealth();
+  std::string healthMessage(const std::optional<lbm::Instability>& bad, const std::optional<std::string>& stone) const;
   static std::int64_t interval(double every_s, double dt);
+  int blocks() const { return halo_ ? halo_->blockCount() : 1; }
+  bool root() const { return !halo_ || halo_->rank() == 0; }  // the block that writes shared files
+  double sumOverBlocks(double x) const { return halo_ ? halo_->sumOverBlocks(x) : x; }
+  double maxOverBlocks(double x) const { return halo_ ? halo_->maxOverBlocks(x) : x; }
+  std::filesystem::path checkpointPath() const;  // this block's checkpoint file
 
   Scene scene_;
   Derived derived_;
   RunOptions options_;
   std::unique_ptr<lbm::Geometry> geometry_;
+  lbm::HaloPtr halo_;                               // null: one block
   std::unique_ptr<lbm::Fluid> fluid_;
   std::unique_ptr<StoneGroup> stones_;              // [stones] only
   std::unique_ptr<UnresolvedCoupling> coupling_;    // [stones], coupling.route = "unresolved"

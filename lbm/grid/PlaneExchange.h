@@ -6,7 +6,10 @@
 // Cartesian decomposition. Kernels never see either.
 #include <array>
 #include <memory>
+#include <string>
 #include <vector>
+
+#include "lbm/grid/Block.h"
 
 namespace ballast::lbm {
 
@@ -25,6 +28,13 @@ class PlaneExchange {
   // block must agree on).
   virtual double sumOverBlocks(double local) const { return local; }
   virtual double maxOverBlocks(double local) const { return local; }
+  // Which block this is among blockCount() (MPI: its rank) and where block b lies in a global grid
+  // of `cells`, so that a run can name the pieces of its output and let one block write the rest.
+  virtual int rank() const { return 0; }
+  virtual int blockCount() const { return 1; }
+  virtual Block blockOf(int /*b*/, std::array<int, 3> cells) const { return Block(cells); }
+  // The text block `root` holds, on every block (a message only one block has found).
+  virtual std::string broadcast(const std::string& text, int /*root*/) const { return text; }
 };
 
 // One block alone: a periodic axis is linked to itself, the plane leaving one face enters the other.

@@ -50,4 +50,18 @@ double MpiPlaneExchange::maxOverBlocks(double local) const {
   return global;
 }
 
+Block MpiPlaneExchange::blockOf(int b, std::array<int, 3> cells) const {
+  std::array<int, 3> c{};
+  MPI_Cart_coords(cart_, b, 3, c.data());
+  return decomposedBlock(cells, dims_, c);
+}
+
+std::string MpiPlaneExchange::broadcast(const std::string& text, int root) const {
+  int n = int(text.size());
+  MPI_Bcast(&n, 1, MPI_INT, root, cart_);
+  std::string out = rank_ == root ? text : std::string(std::size_t(n), '\0');
+  MPI_Bcast(out.data(), n, MPI_CHAR, root, cart_);
+  return out;
+}
+
 }  // namespace ballast::lbm

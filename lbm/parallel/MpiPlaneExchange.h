@@ -23,7 +23,6 @@ class MpiPlaneExchange final : public PlaneExchange {
   MpiPlaneExchange& operator=(const MpiPlaneExchange&) = delete;
 
   MPI_Comm comm() const { return cart_; }
-  int rank() const { return rank_; }
   std::array<int, 3> dims() const { return dims_; }
   std::array<int, 3> coords() const { return coords_; }
   // This rank's block of a global grid.
@@ -34,6 +33,10 @@ class MpiPlaneExchange final : public PlaneExchange {
                 std::vector<double>& fromLow, std::vector<double>& fromHigh) override;
   double sumOverBlocks(double local) const override;
   double maxOverBlocks(double local) const override;
+  int rank() const override { return rank_; }
+  int blockCount() const override { return dims_[0] * dims_[1] * dims_[2]; }
+  Block blockOf(int b, std::array<int, 3> cells) const override;
+  std::string broadcast(const std::string& text, int root) const override;
 
  private:
   MPI_Comm cart_ = MPI_COMM_NULL;

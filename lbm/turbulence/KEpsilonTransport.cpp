@@ -261,6 +261,7 @@ void KEpsilonTransport::wallFunction() {
   for (std::size_t l = 0; l < linkCell_.size(); ++l)
     for (int a = 0; a < 3; ++a) linkSlip_[3 * l + std::size_t(a)] = linkCell_[l] >= 0 ? slip[std::size_t(linkCell_[l])][a] : 0.0;
   stats_.yPlusMean = wallCells_.empty() ? 0.0 : yStarSum / double(wallCells_.size());
+  stats_.wallCells = long(wallCells_.size());
 }
 
 }  // namespace ballast::lbm

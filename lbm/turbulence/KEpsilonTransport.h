@@ -44,6 +44,7 @@ struct RansStatistics {
   long cellsAtCap = 0;       // cells with nu_t at RansSettings::nuTMax
   int subSteps = 0;          // transport sub-steps of the last update
   double yPlusMean = 0.0;    // mean y* of the wall-adjacent cells (standard model)
+  long wallCells = 0;        // how many there are in this block
 };
 
 class KEpsilonTransport {

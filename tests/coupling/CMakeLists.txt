@@ -122,4 +122,11 @@ if(BALLAST_MPI AND PVPYTHON)
     WORKING_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR})
   set_tests_properties(paraview_opens_decomposed_fluid PROPERTIES LABELS "mpi;paraview" TIMEOUT 300
     ENVIRONMENT "OMP_NUM_THREADS=1;OMPI_ALLOW_RUN_AS_ROOT=1;OMPI_ALLOW_RUN_AS_ROOT_CONFIRM=1")
+  # `mpirun -np 2 ballast-mpi run` against `ballast run` (tests/coupling/run/mpi_run.sh).
+  add_test(NAME ballast_run_on_two_ranks
+    COMMAND sh ${PROJECT_SOURCE_DIR}/tests/coupling/run/mpi_run.sh $<TARGET_FILE:ballast> $<TARGET_FILE:ballast-mpi>
+      ${MPIEXEC_EXECUTABLE} ${PVPYTHON} ${PROJECT_SOURCE_DIR}/tests/coupling/output/tiny_pipe.toml ranks_run
+    WORKING_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR})
+  set_tests_properties(ballast_run_on_two_ranks PROPERTIES LABELS "mpi;paraview" TIMEOUT 300
+    ENVIRONMENT "OMP_NUM_THREADS=1;OMPI_ALLOW_RUN_AS_ROOT=1;OMPI_ALLOW_RUN_AS_ROOT_CONFIRM=1")
 endif()
