@@ -3,34 +3,71 @@
 # each holding one water velocity for 10 s (cases/unresolved/water_group_table2.toml: 10 kg group,
 # 200 mm pipe, h = 2 m, standard k-epsilon, Eqs. 6-8), velocities around the experiment's value.
 # The pick-up velocity of a size is the lowest velocity that carried 80 % of the mass out
-# (`ballast report`, section "Table 2 analogue"). 5-10 min per run on 2 cores (the 10 mm group,
-# 8925 stones, is left out: hours).
-#   sh cases/results/table2.sh [OUT] [SIZES]    (default out/table2, "20 50 30 40"; writes docs/table2.md)
+# (`ballast report`, section "Table 2 analogue"), found by bisection. 2-5 min per run on 2 cores
+# (the 10 mm group, 8925 stones, is left out of the default sizes: hours).
+#   sh cases/results/table2.sh [OUT] [SIZES] [SETS] [DOC]
+# defaults out/table2, "20 50 30 40", no overrides, docs/table2. SETS: space-separated key=value
+# overrides for every run (e.g. "coupling.drag=gidaspow"); writes DOC.md and the plots in DOC/.
+# Environment: BALLAST (the executable, default ./build/ballast), BRACKETS (below).
 set -eu
 cd "$(dirname "$0")/../.."
 out=${1:-out/table2}
 sizes=${2:-20 50 30 40}
+sets=""
+for kv in ${3:-}; do sets="$sets --set $kv"; done
+doc=${4:-docs/table2}
+# carried OUT_RUN U: prints yes if the run's summary says less than 20 % of the mass is left (the
+# group criterion), no if not; a run that did not complete stops the script.
+carried() {
+  python3 - "$1/runs/inlet.ramp_max_m_s=$2/summary.json" <<'PY'
+import json, sys
+s = json.load(open(sys.argv[1]))
+if s["status"] != "completed":
+    sys.exit("table2.sh: %s ended %s" % (sys.argv[1], s["status"]))
+print("yes" if s["results"]["residual_mass_fraction"] < 0.2 else "no")
+PY
+}
+# run D U: one 10 s run at U (one sweep folder per run, so later runs only add folders), then
+# succeed if it carried the group out.
+run() {
+  r="$out/d${1}mm_u$2"
+  "${BALLAST:-./build/ballast}" sweep cases/unresolved/water_group_table2.toml -q \
+    --set stones.diameter_m=$(echo "$1" | awk '{print $1 / 1000}') $sets \
+    --vary inlet.ramp_max_m_s=$2 --out "$r" >&2 || exit 1
+  c=$(carried "$r" "$2") || exit 1
+  echo "table2.sh: $1 mm at $2 m/s carried: $c" >&2
+  [ "$c" = yes ]
+}
+# Per size a bracket [lo, hi] of velocities expected to hold and to carry the group, then bisection
+# on a 0.05 m/s grid: the pick-up velocity to +-0.025 m/s in five runs (a bracket that does not
+# hold its end leaves the answer outside it, and the report says so).
 for d in $sizes; do
   case $d in
-    10) us="0.45 0.5 0.55" ;;                   # experiment 0.52 m/s
-    20) us="0.6 0.65 0.7 0.75 0.8 0.9 1.0" ;;   # 0.65
-    30) us="0.75 0.8 0.85 0.95 1.05" ;;         # 0.77
-    40) us="0.8 0.85 0.9 1.0 1.1" ;;            # 0.85
-    50) us="0.85 0.9 0.95 1.05 1.15 1.25" ;;    # 0.91
-    *) echo "table2.sh: no velocities for $d mm" >&2; exit 2 ;;
+    10) lo=0.4 hi=0.8 ;;    # experiment 0.52 m/s (8925 stones: hours per run)
+    20) lo=0.6 hi=1.0 ;;    # 0.65
+    30) lo=0.7 hi=1.2 ;;    # 0.77
+    40) lo=0.75 hi=1.35 ;;  # 0.85
+    50) lo=0.8 hi=1.4 ;;    # 0.91
+    *) echo "table2.sh: no bracket for $d mm" >&2; exit 2 ;;
   esac
-  for u in $us; do  # one sweep folder per run: a longer list only adds runs
-    ./build/ballast sweep cases/unresolved/water_group_table2.toml --set stones.diameter_m=$(echo "$d" | awk "{print \$1 / 1000}") \
-      --vary inlet.ramp_max_m_s=$u --out "$out/d${d}mm_u$u"
+  for b in ${BRACKETS:-}; do  # BRACKETS="20:0.4:0.9 50:0.6:1.3" replaces those sizes' brackets
+    case $b in "$d":*) lo=$(echo "$b" | cut -d: -f2) hi=$(echo "$b" | cut -d: -f3) ;; esac
+  done
+  if run "$d" "$lo"; then continue; fi
+  if ! run "$d" "$hi"; then continue; fi
+  while :; do
+    mid=$(echo "$lo $hi" | awk '{m = int(($1 + $2) / 0.1 + 0.5) * 0.05; if (m <= $1 + 1e-9 || m >= $2 - 1e-9) print ""; else print m}')
+    [ -n "$mid" ] || break
+    if run "$d" "$mid"; then hi=$mid; else lo=$mid; fi
   done
 done
-./build/ballast report "$out"
-rm -rf docs/table2 && mkdir -p docs/table2
-cp "$out"/report/*.png docs/table2/
+"${BALLAST:-./build/ballast}" report "$out"
+rm -rf "$doc" && mkdir -p "$doc"
+cp "$out"/report/*.png "$doc"/
 {
   echo "# Table 2 analogue: the water experiment by the paper's protocol (reproduce: \`sh cases/results/table2.sh\`)"
   echo
-  echo "Sizes run: $sizes mm. Discussion: docs/unresolved.md, \"The water experiment by the paper's protocol\"."
-  tail -n +2 "$out/report.md" | sed -e 's|(report/|(table2/|g'
-} > docs/table2.md
-echo "report: $out/report.md, docs/table2.md"
+  echo "Sizes run: $sizes mm. Overrides: ${3:-none}. Discussion: docs/unresolved.md, \"The water experiment by the paper's protocol\"."
+  tail -n +2 "$out/report.md" | sed -e "s|(report/|($(basename "$doc")/|g"
+} > "$doc.md"
+echo "report: $out/report.md, $doc.md"

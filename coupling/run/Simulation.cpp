@@ -42,7 +42,10 @@ UnresolvedParams unresolvedParams(const Scene& s, const Derived& d) {
   p.gravity_m_s2 = Eigen::Vector3d(0.0, 0.0, -9.81);
   p.subcycles = s.coupling.demSubsteps;
   p.forces.drag = s.coupling.drag == "gidaspow" ? DragLaw::Gidaspow
-                  : s.coupling.drag == "table" ? DragLaw::Table : DragLaw::SchillerNaumann;
+                  : s.coupling.drag == "table"  ? DragLaw::Table
+                  : s.coupling.drag == "ganser" ? DragLaw::Ganser
+                                                : DragLaw::SchillerNaumann;
+  p.forces.shape = ganserShapeFactors(s.stones.shapeFactor);
   if (p.forces.drag == DragLaw::Table)
     p.forces.table = std::make_shared<const DragTable>(
         DragTable::load(s.coupling.dragTablePath, s.fluid.powerLaw ? s.fluid.n : 1.0));

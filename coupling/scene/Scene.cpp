@@ -120,6 +120,7 @@ StoneSettings readStones(CaseReader& r, const Domain& d) {
     throw CaseError(r.source() + ": [stones] needs domain.shape = \"pipe\" with an inlet and outlet (domain.periodic_z = false)");
   s.diameter_m = r.number("stones.diameter_m", closed(1e-3, 0.5 * d.diameter_m));
   s.density_kg_m3 = r.number("stones.density_kg_m3", closed(1000.0, 2e4), 2650.0);
+  s.shapeFactor = r.number("stones.shape_factor", closed(0.5, 1.0), 1.0);
   const bool byCount = r.has("stones.count"), byMass = r.has("stones.total_mass_kg");
   if (byCount == byMass)
     throw CaseError(r.source() + ": [stones] needs exactly one of stones.count and stones.total_mass_kg");
@@ -144,7 +145,7 @@ CouplingSettings readCoupling(CaseReader& r) {
     c.demSubsteps = int(r.integer("coupling.dem_substeps", 0, 100000, 0));
     return c;
   }
-  c.drag = r.choice("coupling.drag", {"schiller_naumann", "gidaspow", "table"}, "schiller_naumann");
+  c.drag = r.choice("coupling.drag", {"schiller_naumann", "ganser", "gidaspow", "table"}, "schiller_naumann");
   if (c.drag == "table") c.dragTablePath = r.path("coupling.drag_table_csv");
   c.selfInducedCorrection = r.boolean("coupling.self_induced_correction", true);
   c.buoyancy = r.boolean("coupling.buoyancy", true);
@@ -155,7 +156,7 @@ CouplingSettings readCoupling(CaseReader& r) {
   c.kernelRadiusFactor = r.number("coupling.kernel_radius_factor", closed(1.0, 4.0), 3.0);
   c.voidFractionMin = r.number("coupling.void_fraction_min", closed(1e-3, 0.9), 0.05);
   c.demSubsteps = int(r.integer("coupling.dem_substeps", 0, 100000, 0));
-  if (c.selfInducedCorrection && c.drag == "schiller_naumann" && c.kernelRadiusFactor < 1.5)
+  if (c.selfInducedCorrection && (c.drag == "schiller_naumann" || c.drag == "ganser") && c.kernelRadiusFactor < 1.5)
     throw CaseError(r.source() + ": coupling.kernel_radius_factor = " + std::to_string(c.kernelRadiusFactor) +
                     " is below 1.5, where coupling.self_induced_correction = true has no solution (K beta >= 1): "
                     "use >= 1.5 (3 is accurate to 1 %) or switch the correction off");
@@ -179,6 +180,10 @@ Scene readScene(CaseReader& r) {
   s.stones = readStones(r, s.domain);
   if (s.stones.enabled) {
     s.coupling = readCoupling(r);
+    if (s.stones.shapeFactor != 1.0 && (s.coupling.resolved || s.coupling.drag != "ganser"))
+      throw CaseError(r.source() + ": stones.shape_factor = " + std::to_string(s.stones.shapeFactor) +
+                      " acts only through coupling.drag = \"ganser\" (unresolved route; resolved stones are spheres): "
+                      "set that drag law or leave the shape factor at 1");
     if (s.coupling.drag == "table") {  // readable, and holding rows for this fluid: checked now
       try {
         DragTable::load(s.coupling.dragTablePath, s.fluid.powerLaw ? s.fluid.n : 1.0);

@@ -155,9 +155,12 @@ double UnresolvedCoupling::dragCoefficient(const LocalFluid& f, const StoneKinem
   if (!(sampled.norm() > 1e-12)) sampled = Eigen::Vector3d(0.0, 0.0, 1e-12);
   const DragLaw law = p_.forces.drag;
   if (law == DragLaw::Gidaspow) return gidaspowBeta(atSlip(f, s, sampled), s);
-  // A single-sphere law (Eq. 7 or the resolved table), with or without the self-induced correction.
+  // A single-particle law (Eq. 7, Eq. 7 with shape factors, or the resolved table), with or without
+  // the self-induced correction.
   auto single = [&](const LocalFluid& g) {
-    return law == DragLaw::Table ? p_.forces.table->beta(g, s) : schillerNaumannBeta(g, s);
+    return law == DragLaw::Table    ? p_.forces.table->beta(g, s)
+           : law == DragLaw::Ganser ? ganserBeta(g, s, p_.forces.shape)
+                                    : schillerNaumannBeta(g, s);
   };
   if (!p_.forces.selfInducedCorrection) return single(atSlip(f, s, sampled));
   auto beta = [&](const Eigen::Vector3d& r) { return single(atSlip(f, s, r)); };

@@ -40,6 +40,7 @@ namespace ballast::coupling {
 struct UnresolvedForces {
   DragLaw drag = DragLaw::SchillerNaumann;
   std::shared_ptr<const DragTable> table;  // DragLaw::Table
+  ShapeFactors shape;                      // DragLaw::Ganser (forces/Drag.h, from the sphericity)
   // Schiller-Naumann with the undisturbed velocity (forces/SelfInducedVelocity.h); the dense-bed
   // law is written for the mean interstitial velocity, which is what the sampling gives.
   bool selfInducedCorrection = true;

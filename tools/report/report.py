@@ -215,6 +215,9 @@ class Run:
         self.d_m = num(get(self.inputs, "stones", "diameter_m"))
         self.d_mm = None if self.d_m is None else 1000.0 * self.d_m
         self.rho_b = num(get(self.inputs, "stones", "density_kg_m3")) or (2650.0 if self.has_stones else None)
+        # Sphericity the drag law sees (coupling.drag = "ganser"; spheres otherwise).
+        ganser = get(self.inputs, "coupling", "drag") == "ganser"
+        self.shape_factor = (num(get(self.inputs, "stones", "shape_factor")) or 1.0) if ganser else 1.0
         self.D = num(get(self.inputs, "domain", "pipe_diameter_m"))
         self.h = num(get(self.inputs, "domain", "height_m"))
         self.dx = num(get(s, "derived", "dx_m")) or num(get(self.inputs, "lattice", "dx_m"))
@@ -420,12 +423,18 @@ def figure_8_9(run, paper, folder):
     return path, None
 
 
-def terminal_velocity(d, rho_b, rho_f, mu, g=9.81):
-    """Settling velocity of one sphere in still fluid by the paper's drag law (Eqs. 6-8, eps = 1)."""
+def terminal_velocity(d, rho_b, rho_f, mu, shape=1.0, g=9.81):
+    """Settling velocity of one stone in still fluid by the paper's drag law (Eqs. 6-8, eps = 1); for
+    sphericity shape < 1 with Ganser's (1993) factors, Cd = K2 Cd_Eq7(Re K1 K2), as
+    coupling/unresolved/forces/Drag.h."""
+    k1, k2 = 1.0, 1.0
+    if shape < 1.0:
+        k1 = 1.0 / (1.0 / 3.0 + 2.0 / 3.0 / math.sqrt(shape))
+        k2 = 10.0 ** (1.8148 * (-math.log10(shape)) ** 0.5743)
     v = 0.1
     for _ in range(200):
-        re = rho_f * d * v / mu
-        cd = 24.0 / re if re <= 0.5 else (24.0 * (1.0 + 0.15 * re ** 0.687) / re if re <= 1000.0 else 0.44)
+        re = rho_f * d * v / mu * k1 * k2
+        cd = k2 * (24.0 / re if re <= 0.5 else (24.0 * (1.0 + 0.15 * re ** 0.687) / re if re <= 1000.0 else 0.44))
         v = 0.5 * v + 0.5 * math.sqrt(4.0 / 3.0 * g * d * (rho_b - rho_f) / (rho_f * cd))
     return v
 
@@ -492,8 +501,10 @@ def figure_10(runs, paper, folder):
             r0 = water_held[0]
             if r0.rho_b and r0.fluid_density and r0.viscosity:
                 ds = [10.0 + 2.0 * k for k in range(21)]
-                ax.plot(ds, [terminal_velocity(d / 1000.0, r0.rho_b, r0.fluid_density, r0.viscosity) for d in ds], ":",
-                        color="C2", label=f"one stone's settling velocity, Eqs. 6-8 (rho_b {r0.rho_b:g})")
+                psi = r0.shape_factor
+                ax.plot(ds, [terminal_velocity(d / 1000.0, r0.rho_b, r0.fluid_density, r0.viscosity, psi) for d in ds],
+                        ":", color="C2", label=f"one stone's settling velocity, Eqs. 6-8 (rho_b {r0.rho_b:g}"
+                        + (f", sphericity {psi:g})" if psi < 1.0 else ")"))
         if fluid == "water" and wt:
             e = paper_pairs(wt, "diameters_mm", "experiment_m_s")
             p = paper_pairs(wt, "diameters_mm", "paper_simulation_m_s")

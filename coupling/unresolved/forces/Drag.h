@@ -14,6 +14,7 @@ enum class DragLaw {
   SchillerNaumann,  // paper Eqs. 6-8: single sphere, Re_b with eps (the paper's choice)
   Gidaspow,         // dense beds: Ergun (eps <= 0.8) / Wen-Yu (eps > 0.8) (Gidaspow 1994, Ch. 5)
   Table,            // the resolved route's calibration table (forces/DragTable.h), single sphere like Eq. 7
+  Ganser,           // Eqs. 6-8 for a non-spherical stone: Eq. 7 with Ganser's (1993) shape factors
 };
 
 // Paper Eq. 7 (Schiller & Naumann 1933 with the Stokes and Newton limits).
@@ -34,6 +35,29 @@ inline double schillerNaumannBeta(const LocalFluid& f, const StoneKinematics& s)
   const double re = stoneReynolds(f, s);
   if (re <= 0.0) return 3.0 * M_PI * f.viscosity_Pa_s * s.diameter_m / f.eps;  // limit of 24/Re
   return 0.125 * M_PI * s.diameter_m * s.diameter_m * paperDragCoefficient(re) * f.density_kg_m3 * ur;
+}
+
+// Ganser's (1993, Powder Technol. 77, 143-152) shape factors of an isometric particle of sphericity
+// psi (the paper's Table 1 "shape factor", 0.91): Stokes K1 = (1/3 + 2/3 psi^-1/2)^-1 and Newton
+// K2 = 10^(1.8148 (-log10 psi)^0.5743). His scaling Cd / K2 = f(Re K1 K2), f the sphere's curve,
+// collapses non-spherical data onto the sphere's; psi = 1 gives f itself.
+struct ShapeFactors {
+  double k1 = 1.0, k2 = 1.0;
+};
+inline ShapeFactors ganserShapeFactors(double sphericity) {
+  if (!(sphericity < 1.0)) return {};
+  return {1.0 / (1.0 / 3.0 + 2.0 / 3.0 / std::sqrt(sphericity)), std::pow(10.0, 1.8148 * std::pow(-std::log10(sphericity), 0.5743))};
+}
+// Eq. 7 as Ganser's f: Cd = K2 Cd_Eq7(Re K1 K2), Re of the equal-volume sphere (Eq. 8).
+inline double shapeDragCoefficient(double re, const ShapeFactors& k) {
+  return k.k2 * paperDragCoefficient(re * k.k1 * k.k2);
+}
+// beta of Eq. 6 with that Cd; the Stokes limit is K1 times the sphere's, 3 pi mu d K1 / eps.
+inline double ganserBeta(const LocalFluid& f, const StoneKinematics& s, const ShapeFactors& k) {
+  const double ur = (f.velocity - s.velocity).norm();
+  const double re = stoneReynolds(f, s);
+  if (re <= 0.0) return 3.0 * M_PI * f.viscosity_Pa_s * s.diameter_m * k.k1 / f.eps;
+  return 0.125 * M_PI * s.diameter_m * s.diameter_m * shapeDragCoefficient(re, k) * f.density_kg_m3 * ur;
 }
 
 // Gidaspow's beta_fs (force per bed volume per relative velocity, interstitial u) divided by the

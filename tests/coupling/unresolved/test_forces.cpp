@@ -35,6 +35,32 @@ TEST(Drag, PaperLawStokesAndNewtonLimits) {
   EXPECT_NEAR(paperDragCoefficient(1000.0) / 0.44, 1.0, 0.05);
 }
 
+// Eq. 7 with Ganser's shape factors (coupling.drag = "ganser"). References:
+// - a sphere (psi = 1) is Eq. 7 itself;
+// - Stokes regime: the dynamic shape factor 1 / K1 of a cube (psi = 0.806) is 1.08 (Hinds 1999,
+//   "Aerosol Technology", Table 3.2);
+// - Newton regime, the paper's psi = 0.91 at Re 1e4-5e4 (its 20-50 mm water stones): within 5 % of the
+//   independent correlation of Haider & Levenspiel (1989, Powder Technol. 58, 63-70), Cd = 24/Re
+//   (1 + A Re^B) + C / (1 + D/Re) with A, B, C, D polynomials in psi (measured: 0.6-3.5 %).
+TEST(Drag, GanserShapeFactorsAgainstPublishedReferences) {
+  StoneKinematics s;
+  s.diameter_m = 0.02;
+  const LocalFluid f = water(0.3);
+  EXPECT_EQ(ganserBeta(f, s, ganserShapeFactors(1.0)), schillerNaumannBeta(f, s));
+  EXPECT_NEAR(1.0 / ganserShapeFactors(0.806).k1, 1.08, 0.01);
+  const double psi = 0.91;
+  const double A = std::exp(2.3288 - 6.4581 * psi + 2.4486 * psi * psi), B = 0.0964 + 0.5565 * psi;
+  const double C = std::exp(4.905 - 13.8944 * psi + 18.4222 * psi * psi - 10.2599 * psi * psi * psi);
+  const double D = std::exp(1.4681 + 12.2584 * psi - 20.7322 * psi * psi + 15.8855 * psi * psi * psi);
+  for (double re : {1e4, 2e4, 3e4, 5e4}) {
+    const double haiderLevenspiel = 24.0 / re * (1.0 + A * std::pow(re, B)) + C / (1.0 + D / re);
+    EXPECT_NEAR(shapeDragCoefficient(re, ganserShapeFactors(psi)) / haiderLevenspiel, 1.0, 0.05) << "Re " << re;
+  }
+  // The drag force follows: beta |u_r| = 0.125 pi d^2 Cd rho u_r^2 at Re = 6000 (0.3 m/s, 20 mm).
+  EXPECT_NEAR(ganserBeta(f, s, ganserShapeFactors(psi)) * 0.3,
+              0.125 * M_PI * 0.02 * 0.02 * shapeDragCoefficient(6000.0, ganserShapeFactors(psi)) * 1000.0 * 0.09, 1e-12);
+}
+
 TEST(Drag, GidaspowGivesErgunPressureDropInAFixedBed) {
   // -eps dp/dz = n F / 1 with n = (1 - eps) / V_b stones per bed volume (model A), U = eps u.
   // Ergun (1952): -dp/dz = 150 mu (1-eps)^2 U / (eps^3 d^2) + 1.75 rho (1-eps) U^2 / (eps^3 d).
