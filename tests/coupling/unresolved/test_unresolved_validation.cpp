@@ -4,6 +4,7 @@
 
 #include <cmath>
 #include <cstdio>
+#include <tuple>
 
 #include "UnresolvedBox.h"
 
@@ -12,8 +13,9 @@ using namespace ballast::coupling;
 using ballast::coupling::test::makeBox;
 
 namespace {
-// Terminal speed of Eqs. 6-8: (rho_s - rho_f) V g = beta(U) U, by bisection.
-double terminalSlip(double d, double rhoS, double rhoF, double mu, double eps, double g) {
+// Terminal speed of Eqs. 6-8 (with Ganser's shape factors k: forces/Drag.h): (rho_s - rho_f) V g =
+// beta(U) U, by bisection.
+double terminalSlip(double d, double rhoS, double rhoF, double mu, double eps, double g, const ShapeFactors& k) {
   const double W = (rhoS - rhoF) * M_PI / 6.0 * d * d * d * g;
   double lo = 0.0, hi = 100.0;
   for (int it = 0; it < 200; ++it) {
@@ -23,7 +25,7 @@ double terminalSlip(double d, double rhoS, double rhoF, double mu, double eps, d
     f.viscosity_Pa_s = mu, f.density_kg_m3 = rhoF, f.eps = eps;
     StoneKinematics s;
     s.diameter_m = d;
-    (schillerNaumannBeta(f, s) * U < W ? lo : hi) = U;
+    (ganserBeta(f, s, k) * U < W ? lo : hi) = U;
   }
   return 0.5 * (lo + hi);
 }
@@ -35,15 +37,17 @@ struct Settled {
 // A 30 mm stone (2 cells) of rho 2650 settling from rest in a closed 0.36 x 0.36 x 0.96 m box of a
 // Newtonian slurry-like fluid (rho 1100, mu): its velocity, averaged over the last 0.2 s of 1 s,
 // against the terminal velocity of Eqs. 6-8 with the eps the stone sees (Eq. 8 has it).
-Settled settle(double mu, double dt) {
+Settled settle(double mu, double dt, double sphericity = 1.0) {
   const double dx = 0.015, d = 0.03, rhoS = 2650.0, rhoF = 1100.0, g = 9.81;
   dem::StoneSpec st;
   st.radius_m = 0.5 * d;
   st.position_m = Eigen::Vector3d(8.0, 8.0, 58.0) * dx;
   const int W = 24;
   st.position_m = Eigen::Vector3d(W / 2.0, W / 2.0, 58.0) * dx;
-  auto s = makeBox({W, W, 64}, {false, false, false}, false, dx, dt, rhoF, mu, rhoS, Eigen::Vector3d(0, 0, -g), {st},
-                   UnresolvedParams{});
+  UnresolvedParams p;
+  p.forces.drag = sphericity < 1.0 ? DragLaw::Ganser : DragLaw::SchillerNaumann;
+  p.forces.shape = ganserShapeFactors(sphericity);
+  auto s = makeBox({W, W, 64}, {false, false, false}, false, dx, dt, rhoF, mu, rhoS, Eigen::Vector3d(0, 0, -g), {st}, p);
   const int steps = int(std::lround(1.0 / dt)), tail = int(std::lround(0.2 / dt));
   Settled r{0.0, 0.0, 0.0};
   for (int k = 0; k < steps; ++k) {
@@ -52,7 +56,7 @@ Settled settle(double mu, double dt) {
     r.velocity -= s.world->particles().velocity[0].z() / tail;
     r.eps += s.coupling->localFluid()[0].eps / tail;
   }
-  r.predicted = terminalSlip(d, rhoS, rhoF, mu, r.eps, g);
+  r.predicted = terminalSlip(d, rhoS, rhoF, mu, r.eps, g, p.forces.shape);
   return r;
 }
 }  // namespace
@@ -61,11 +65,14 @@ Settled settle(double mu, double dt) {
 // without it the stone drags its kernel's fluid along and falls 70 % too fast at mu = 1 Pa s.
 // Measured with the default kernel (3 R): mu 1.0 Pa s (Re_b 12) -0.05 %, 0.3 (Re_b 60) -0.7 %;
 // with a 2 R kernel +5.1 % and -0.3 % (docs/unresolved.md has the table).
+// The same with coupling.drag = "ganser" at the paper's sphericity 0.91 (mu 0.3 Pa s): measured
+// -0.5 % (2026-12-17).
 TEST(UnresolvedCoupling, SettlingStoneReachesTheTerminalVelocityOfEqs6to8) {
-  for (auto [mu, dt] : {std::pair{1.0, 1e-3}, std::pair{0.3, 1.5e-3}}) {
-    const Settled r = settle(mu, dt);
-    RecordProperty("mu_" + std::to_string(mu) + "_ratio", std::to_string(r.velocity / r.predicted));
-    EXPECT_NEAR(r.velocity / r.predicted, 1.0, 0.02) << "mu " << mu << ": " << r.velocity << " m/s vs " << r.predicted;
+  for (auto [mu, dt, psi] : {std::tuple{1.0, 1e-3, 1.0}, std::tuple{0.3, 1.5e-3, 1.0}, std::tuple{0.3, 1.5e-3, 0.91}}) {
+    const Settled r = settle(mu, dt, psi);
+    RecordProperty("mu_" + std::to_string(mu) + "_psi_" + std::to_string(psi) + "_ratio", std::to_string(r.velocity / r.predicted));
+    EXPECT_NEAR(r.velocity / r.predicted, 1.0, 0.02) << "mu " << mu << ", sphericity " << psi << ": " << r.velocity
+                                                     << " m/s vs " << r.predicted;
   }
 }
 
