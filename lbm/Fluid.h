@@ -114,7 +114,8 @@ class Fluid {
   virtual CellState cell(std::size_t index) const = 0;
   // The k-epsilon fields and statistics when model().rans is on, else null.
   virtual const KEpsilonTransport* rans() const = 0;
-  // Mass flux sum(rho u_z) through the interior plane z (local index).
+  // Mass per step crossing the face between the interior planes z and z + 1 (local indices, both in
+  // this block), counted link by link (FluidImpl::massFluxZ).
   virtual double massFluxZ(int z) const = 0;
   virtual double totalMass() const = 0;
   // First cell whose density leaves [rhoMin, rhoMax], or whose |u| exceeds uMax, or is NaN.

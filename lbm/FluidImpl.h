@@ -143,15 +143,26 @@ class FluidImpl final : public Fluid {
     return s;
   }
 
+  // Mass the next streaming moves across the face between local planes z and z + 1 (both in this
+  // block): the post-collision populations of this block's Fluid cells whose link crosses the face
+  // into a Fluid (or neighbour-block Ghost) cell, upwards minus downwards. A link that ends at a wall
+  // bounces back on the face and carries nothing across, so in a steady flow every face carries the
+  // inflow exactly; the cell-centre sum rho u_z, used before 2026-12-17, counted the momentum a
+  // moving wall-function wall gives its cells and read 6 % high in the k-epsilon water pipes.
   double massFluxZ(int z) const override {
     double flux = 0.0;
-    for (int y = 0; y < block_.size[1]; ++y)
-      for (int x = 0; x < block_.size[0]; ++x) {
-        const std::size_t i = block_.index(x, y, z);
-        if (flags_[i] != CellType::Fluid) continue;
-        const CellState s = cell(i);
-        flux += s.rho * s.u[2];
-      }
+    for (int q = 1; q < L::Q; ++q) {
+      const int cz = L::c[q][2];
+      if (cz == 0) continue;
+      const int from = cz > 0 ? z : z + 1;  // the plane the population leaves
+      const std::ptrdiff_t step = block_.offset(L::c[q]);
+      for (int y = 0; y < block_.size[1]; ++y)
+        for (int x = 0; x < block_.size[0]; ++x) {
+          const std::size_t i = block_.index(x, y, from);
+          const CellType to = flags_[std::size_t(std::ptrdiff_t(i) + step)];
+          if (flags_[i] == CellType::Fluid && (to == CellType::Fluid || to == CellType::Ghost)) flux += cz * double(src_(q, i));
+        }
+    }
     return flux;
   }
 

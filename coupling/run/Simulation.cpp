@@ -91,6 +91,10 @@ Simulation::Simulation(Scene scene, RunOptions options, const Decompose& decompo
   if (blocks() > 1 && scene_.stones.enabled)
     throw CaseError("[stones] on " + std::to_string(blocks()) + " MPI ranks: stones across ranks are not implemented "
                     "yet (docs/scaling.md); run scenes with stones on one rank (plain `ballast run`)");
+  for (int r = 0; r < blocks(); ++r)  // the flux series reads two planes of one block
+    if (halo_ && halo_->blockOf(r, n).size[2] < 2)
+      throw CaseError("the pipe's " + std::to_string(n[2]) + " planes over " + std::to_string(blocks()) +
+                      " MPI ranks leave a block with fewer than 2 (allowed: at most " + std::to_string(n[2] / 2) + " ranks)");
   fluid_ = lbm::makeFluid(derived_.model, *geometry_, halo_ ? halo_->blockOf(halo_->rank(), n) : lbm::Block(n), halo_);
   fluid_->initialize([](std::array<int, 3>, double& rho, std::array<double, 3>& u) {
     rho = 1.0;
@@ -169,13 +173,14 @@ void Simulation::sample() {
   const auto& b = fluid_->block();
   const double toKgS = units.rho * units.dx * units.dx * units.dx / units.dt;  // lattice mass flux -> kg/s
   const auto stats = lbm::fluidStatistics(*fluid_);
-  // The flux through the global inlet and outlet planes (local z of this block, if it holds them).
+  // The flux across the first and the last face between interior planes (global z, z + 1), from
+  // the block that holds both planes.
   auto fluxZ = [&](int zGlobal) {
     const int z = zGlobal - b.origin[2];
-    return sumOverBlocks(z >= 0 && z < b.size[2] ? fluid_->massFluxZ(z) : 0.0) * toKgS;
+    return sumOverBlocks(z >= 0 && z + 1 < b.size[2] ? fluid_->massFluxZ(z) : 0.0) * toKgS;
   };
   std::vector<double> row = {double(fluid_->steps()), time(), scene_.inlet(time()), fluxZ(0),
-                             fluxZ(derived_.cells[2] - 1),
+                             fluxZ(derived_.cells[2] - 2),
                              sumOverBlocks(fluid_->totalMass()) * units.rho * std::pow(units.dx, 3),
                              units.velocityToSI(maxOverBlocks(stats.maxSpeed)), sumOverBlocks(double(stats.atFloor)),
                              sumOverBlocks(double(stats.atCap))};

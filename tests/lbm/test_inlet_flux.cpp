@@ -10,11 +10,11 @@
 // bounce-back lost mass where the plug meets the wall (lbm/boundary/NoSlipWall.h): with Bouzidi
 // walls the pipe carried 1.3 % (R = 6.67) and 0.8 % (R = 10) less than asked here, 6.7 % in the
 // paper's water pipe with LES (29.3 against 31.4 kg/s at 1 m/s), and this test failed.
-// Tolerance 0.5 %: the flux through a plane is estimated from the cell-centre momentum
-// sum rho u_z, which near an interpolated wall is not exactly the flux across the cell faces:
-// measured 0.06 % low at R = 6.67 and 10 once mass is conserved (1.4 % at R = 4.5, where a third of
-// the cells touch the wall: too coarse a pipe for this estimate, so not tested). The steady state
-// is checked by the spread between three planes.
+// The flux across a face is counted link by link (Fluid::massFluxZ), so a steady, mass-conserving
+// pipe carries the inflow exactly: measured 1.00000 in every TRT case (tolerance 0.5 %). The
+// k-epsilon case loses mass along its wall (below): 1 %, measured 0.2-0.55 %. The steady state is
+// checked by the spread between three planes. (Until 2026-12-17 the flux was the cell-centre sum rho u_z:
+// 0.06 % low at R = 6.67 and 10, 1.4 % at R = 4.5, and +2 to +6 % next to a wall-function wall.)
 #include <gtest/gtest.h>
 
 #include <cmath>
@@ -33,27 +33,38 @@ struct Case {
   WallScheme wall;
   InletProfile profile;
   double radius;  // cells
+  bool kEpsilon = false;  // water on 15 mm cells with standard k-epsilon and wall functions
 };
 
 void expectFluxIsUTimesPipeArea(const Case& c) {
   FluidModel m;
   m.lattice = c.lattice, m.collision = CollisionKind::TRT, m.nu = 0.1, m.wallScheme = c.wall;
+  if (c.kEpsilon) {  // the water group scenes (cases/unresolved/water_group_table2.toml): tau = 0.500013
+    m.collision = CollisionKind::Regularized, m.nu = 4.3e-6;
+    m.rans.model = RansModel::KEpsilon, m.rans.inletLengthScale = 0.14 * c.radius, m.rans.nuTMax = 0.05;
+  }
   const int nxy = int(std::ceil(2.0 * c.radius)) + 2, nz = 24;
   const Pipe pipe(nxy, nz, c.radius, false, c.profile);
   const Block block({nxy, nxy, nz});
   auto fluid = makeFluid(m, pipe, block);
   fluid->initialize([](std::array<int, 3>, double& rho, std::array<double, 3>& u) { rho = 1.0, u = {0.0, 0.0, 0.0}; });
-  const double U = 0.03;
+  const double U = c.kEpsilon ? 0.05 : 0.03;
   fluid->setInletVelocity({0.0, 0.0, U});
-  for (int s = 0; s < 3000; ++s) fluid->step();  // ~7 viscous times R^2 / nu
+  // ~7 viscous times R^2 / nu; at tau = 0.500013 the acoustic waves of the start die out only
+  // through the eddy viscosity, over ~3x longer.
+  for (int s = 0, n = c.kEpsilon ? 9000 : 3000; s < n; ++s) fluid->step();
   const double expected = U * std::numbers::pi * c.radius * c.radius;
   double lo = 1e300, hi = -1e300;
   for (int z : {4, 12, 20}) {
     const double ratio = fluid->massFluxZ(z) / expected;
     lo = std::min(lo, ratio), hi = std::max(hi, ratio);
-    EXPECT_NEAR(ratio, 1.0, 5e-3) << "plane " << z;
+    EXPECT_NEAR(ratio, 1.0, c.kEpsilon ? 1e-2 : 5e-3) << "plane " << z;
   }
-  EXPECT_LT(hi - lo, 1e-3) << "not steady";
+  // k-epsilon: steady (the total mass constant to 1e-8 over the last 5000 steps), but the flux falls
+  // along the pipe, 0.99795, 0.99600, 0.99445 at planes 4, 12, 20 (2026-12-17): a mass sink of about
+  // 0.02 % per plane at the wall-function wall, not found yet (its moving-wall term is tangential to
+  // each cell's lattice normal, which adds no mass). Bounded here at 0.4 %.
+  EXPECT_LT(hi - lo, c.kEpsilon ? 4e-3 : 1e-3) << "not steady";
   std::printf("%s, %s walls, %s, R = %.3f cells: flux / (U pi R^2) = %.5f .. %.5f\n", m.describe().c_str(),
               c.wall == WallScheme::Bouzidi ? "Bouzidi" : "staircase",
               c.profile == InletProfile::Plug ? "plug" : "developed", c.radius, lo, hi);
@@ -71,4 +82,11 @@ TEST(InletFlux, DevelopedProfileStaircaseWallsAndD3Q27) {
   expectFluxIsUTimesPipeArea({LatticeKind::D3Q19, WallScheme::Bouzidi, InletProfile::Developed, 0.1 / 0.015});
   expectFluxIsUTimesPipeArea({LatticeKind::D3Q19, WallScheme::Staircase, InletProfile::Plug, 0.1 / 0.015});
   expectFluxIsUTimesPipeArea({LatticeKind::D3Q27, WallScheme::Bouzidi, InletProfile::Plug, 0.15 / 0.015});
+}
+
+// The k-epsilon wall function moves the wall at the log-law slip velocity: the cell-centre flux
+// estimate used before counted that wall momentum and read +2 to +5 % here (+6 % in the water
+// group runs); counted link by link the pipe carries 0.9945-0.9980 of U pi R^2.
+TEST(InletFlux, KEpsilonWallFunctions) {
+  expectFluxIsUTimesPipeArea({LatticeKind::D3Q19, WallScheme::Bouzidi, InletProfile::Plug, 0.1 / 0.015, true});
 }
