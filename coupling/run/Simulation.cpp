@@ -86,13 +86,13 @@ Simulation::Simulation(Scene scene, RunOptions options, const Decompose& decompo
   prepareOutputDirectory(options_.out);
   if (scene_.output.vtkEvery_s > 0.0) prepareOutputDirectory(options_.out / "vtk");
   geometry_ = makeGeometry(scene_, derived_);
-  const std::array<int, 3> n{derived_.cells[0], derived_.cells[1], derived_.cells[2]};
+  const std::array<int, 3>& n = derived_.cells;
   if (decompose) halo_ = decompose(geometry_->periodic());
   if (blocks() > 1 && scene_.stones.enabled)
     throw CaseError("[stones] on " + std::to_string(blocks()) + " MPI ranks: stones across ranks are not implemented "
                     "yet (docs/scaling.md); run scenes with stones on one rank (plain `ballast run`)");
-  for (int r = 0; r < blocks(); ++r)  // the flux series reads two planes of one block
-    if (halo_ && halo_->blockOf(r, n).size[2] < 2)
+  for (int r = 0; halo_ && r < blocks(); ++r)  // the flux series reads two planes of one block
+    if (halo_->blockOf(r, n).size[2] < 2)
       throw CaseError("the pipe's " + std::to_string(n[2]) + " planes over " + std::to_string(blocks()) +
                       " MPI ranks leave a block with fewer than 2 (allowed: at most " + std::to_string(n[2] / 2) + " ranks)");
   fluid_ = lbm::makeFluid(derived_.model, *geometry_, halo_ ? halo_->blockOf(halo_->rank(), n) : lbm::Block(n), halo_);
@@ -203,7 +203,7 @@ void Simulation::writeVtk() {
     writeVtkAtomically(options_.out / (base + ".vti"), *writer, lbm::fluidToVtk(*fluid_, derived_.units));
     pvd_.add(time(), 0, base + ".vti");
   } else {
-    const std::array<int, 3> whole{derived_.cells[0], derived_.cells[1], derived_.cells[2]};
+    const std::array<int, 3>& whole = derived_.cells;
     auto piece = lbm::fluidToVtk(*fluid_, derived_.units, halo_.get(), whole);  // collective: shared planes
     auto pieceFile = [&](int r) { return base + "_b" + std::to_string(r) + ".vti"; };
     vtkNew<vtkXMLImageDataWriter> writer;

@@ -29,14 +29,6 @@ inline double stoneReynolds(const LocalFluid& f, const StoneKinematics& s) {
   return f.eps * f.density_kg_m3 * s.diameter_m * (f.velocity - s.velocity).norm() / f.viscosity_Pa_s;
 }
 
-// beta of Eq. 6: F_d = 0.125 pi d^2 Cd rho |u_rel| u_rel.
-inline double schillerNaumannBeta(const LocalFluid& f, const StoneKinematics& s) {
-  const double ur = (f.velocity - s.velocity).norm();
-  const double re = stoneReynolds(f, s);
-  if (re <= 0.0) return 3.0 * M_PI * f.viscosity_Pa_s * s.diameter_m / f.eps;  // limit of 24/Re
-  return 0.125 * M_PI * s.diameter_m * s.diameter_m * paperDragCoefficient(re) * f.density_kg_m3 * ur;
-}
-
 // Ganser's (1993, Powder Technol. 77, 143-152) shape factors of an isometric particle of sphericity
 // psi (the paper's Table 1 "shape factor", 0.91): Stokes K1 = (1/3 + 2/3 psi^-1/2)^-1 and Newton
 // K2 = 10^(1.8148 (-log10 psi)^0.5743). His scaling Cd / K2 = f(Re K1 K2), f the sphere's curve,
@@ -52,13 +44,17 @@ inline ShapeFactors ganserShapeFactors(double sphericity) {
 inline double shapeDragCoefficient(double re, const ShapeFactors& k) {
   return k.k2 * paperDragCoefficient(re * k.k1 * k.k2);
 }
-// beta of Eq. 6 with that Cd; the Stokes limit is K1 times the sphere's, 3 pi mu d K1 / eps.
+// beta of Eq. 6, F_d = 0.125 pi d^2 Cd rho |u_rel| u_rel, with that Cd; the Stokes limit (24/Re) is
+// K1 times the sphere's, 3 pi mu d K1 / eps.
 inline double ganserBeta(const LocalFluid& f, const StoneKinematics& s, const ShapeFactors& k) {
   const double ur = (f.velocity - s.velocity).norm();
   const double re = stoneReynolds(f, s);
   if (re <= 0.0) return 3.0 * M_PI * f.viscosity_Pa_s * s.diameter_m * k.k1 / f.eps;
   return 0.125 * M_PI * s.diameter_m * s.diameter_m * shapeDragCoefficient(re, k) * f.density_kg_m3 * ur;
 }
+
+// Paper Eqs. 6-8 for a sphere (K1 = K2 = 1: Eq. 7 itself).
+inline double schillerNaumannBeta(const LocalFluid& f, const StoneKinematics& s) { return ganserBeta(f, s, {}); }
 
 // Gidaspow's beta_fs (force per bed volume per relative velocity, interstitial u) divided by the
 // stones per bed volume (1 - eps)/V_b:
