@@ -82,9 +82,10 @@ class FluidImpl final : public Fluid {
   void step() override {
     exchangePopulations(block_, *halo_, src_, haloBuffers_);
     if (rans_)
-      applyNoSlipWall(block_, flags_, links_.wall, rans_->wallScheme(model_.wallScheme), src_, rans_->linkWallVelocity());
+      applyNoSlipWall(block_, flags_, links_.wall, rans_->wallScheme(model_.wallScheme), src_, wallLost_,
+                      rans_->linkWallVelocity());
     else
-      applyNoSlipWall(block_, flags_, links_.wall, model_.wallScheme, src_);
+      applyNoSlipWall(block_, flags_, links_.wall, model_.wallScheme, src_, wallLost_);
     applyVelocityInlet(block_, links_.inlet, inlet_.data(), model_.rhoInlet, src_);
     applyPressureOutlet(block_, links_.outlet, model_.rhoOutlet, src_);
     if (hook_) hook_(*this);
@@ -261,6 +262,7 @@ class FluidImpl final : public Fluid {
   Block block_;
   std::shared_ptr<PlaneExchange> halo_;  // fills the ghost layer: periodic self-copies or neighbour ranks
   HaloBuffers haloBuffers_;
+  std::vector<double> wallLost_;  // scratch of applyNoSlipWall
   CellFlags flags_;
   BoundaryLinks links_;
   PdfField<L, T> src_, dst_;

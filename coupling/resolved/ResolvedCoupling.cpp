@@ -1,13 +1,15 @@
 #include "coupling/resolved/ResolvedCoupling.h"
 
 #include <cmath>
+#include <limits>
 #include <stdexcept>
 #include <string>
 
 namespace ballast::coupling {
 
 ResolvedCoupling::ResolvedCoupling(lbm::Fluid& fluid, dem::World& world, ResolvedParams params)
-    : fluid_(fluid), world_(world), p_(std::move(params)), mapping_(fluid) {
+    : fluid_(fluid), world_(world), p_(std::move(params)), mapping_(fluid),
+      cellNu_(fluid.block().cellCount(), std::numeric_limits<double>::quiet_NaN()) {
   if (p_.dx_m <= 0.0 || p_.dt_s <= 0.0) throw std::invalid_argument("resolved coupling: dx and dt must be > 0");
   subcycles_ = p_.subcycles > 0 ? p_.subcycles : int(std::ceil(p_.dt_s / world_.stableTimeStep()));
   if (p_.dt_s / subcycles_ > world_.stableTimeStep())
@@ -20,7 +22,19 @@ std::vector<LatticeSphere> ResolvedCoupling::latticeSpheres() const {
   return coupling::latticeSpheres(world_.particles(), p_.origin_m, p_.dx_m, p_.dt_s);
 }
 
-double ResolvedCoupling::viscosityNear(const Eigen::Vector3d& x) const {
+// The apparent viscosity of a cell after the last fluid step (a re-collision, Fluid::cell), kept
+// until the next fluid step: the sub-steps ask for the same few gap cells again and again.
+double ResolvedCoupling::cellViscosity(std::size_t i) {
+  if (std::isnan(cellNu_[i])) cellNu_[i] = fluid_.cell(i).nu, cellNuSet_.push_back(i);
+  return cellNu_[i];
+}
+
+void ResolvedCoupling::forgetCellViscosities() {
+  for (std::size_t i : cellNuSet_) cellNu_[i] = std::numeric_limits<double>::quiet_NaN();
+  cellNuSet_.clear();
+}
+
+double ResolvedCoupling::viscosityNear(const Eigen::Vector3d& x) {
   const auto& b = fluid_.block();
   const Eigen::Vector3d g = (x - p_.origin_m) / p_.dx_m;
   double sum = 0.0;
@@ -35,7 +49,7 @@ double ResolvedCoupling::viscosityNear(const Eigen::Vector3d& x) const {
           if (!b.isInterior(l[0], l[1], l[2])) continue;
           const std::size_t i = b.index(l[0], l[1], l[2]);
           if (fluid_.flags()[i] != lbm::CellType::Fluid) continue;
-          sum += fluid_.cell(i).nu;
+          sum += cellViscosity(i);
           ++count;
         }
   const auto& m = fluid_.model();
@@ -43,7 +57,7 @@ double ResolvedCoupling::viscosityNear(const Eigen::Vector3d& x) const {
   return p_.fluidDensity_kg_m3 * nuLattice * p_.dx_m * p_.dx_m / p_.dt_s;  // mu = rho nu, nu in dx^2/dt
 }
 
-Eigen::Vector3d ResolvedCoupling::lubricationOn(std::size_t i) const {
+Eigen::Vector3d ResolvedCoupling::lubricationOn(std::size_t i) {
   const auto& P = world_.particles();
   Eigen::Vector3d F = Eigen::Vector3d::Zero();
   LubricationParams lp;
@@ -132,6 +146,7 @@ void ResolvedCoupling::step() {
     torque[i] = h.torque * torqueScale;
   }
   previousLoad_ = load_;
+  forgetCellViscosities();
   // The lubrication force is re-evaluated in every DEM sub-step from the current gap and
   // velocities: its damping time m / (6 pi mu a^2 / h) falls below the fluid step as h -> h_min
   // (6.6e-4 s against dt = 1.3e-3 s for the ten Cate sphere at h = 0.01 a), so held over the fluid

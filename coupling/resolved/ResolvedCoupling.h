@@ -63,8 +63,10 @@ class ResolvedCoupling {
   void importState(const std::vector<double>& state);
 
  private:
-  Eigen::Vector3d lubricationOn(std::size_t i) const;
-  double viscosityNear(const Eigen::Vector3d& x_m) const;
+  Eigen::Vector3d lubricationOn(std::size_t i);
+  double viscosityNear(const Eigen::Vector3d& x_m);
+  double cellViscosity(std::size_t cell);
+  void forgetCellViscosities();
 
   lbm::Fluid& fluid_;
   dem::World& world_;
@@ -76,6 +78,8 @@ class ResolvedCoupling {
   MappingMassReport mass_;
   int subcycles_ = 1;
   bool mapped_ = false;
+  std::vector<double> cellNu_;         // per cell: lattice viscosity after the last fluid step, or NaN
+  std::vector<std::size_t> cellNuSet_; // the cells of cellNu_ that hold a value
 };
 
 }  // namespace ballast::coupling

@@ -215,12 +215,17 @@ void UnresolvedCoupling::writeFluidFields() {
   liftsAtStart_.assign(n, Eigen::Vector3d::Zero());
   const double betaScale = p_.fluidDensity_kg_m3 * std::pow(p_.dx_m, 3) / p_.dt_s;  // kg/s per lattice beta
   const double velocityScale = p_.dt_s / p_.dx_m;
+  // Per stone, independent (the drag's self-induced iteration and its pow are the costly part);
+  // the spreading below stays serial, so the cell sums keep one order for every thread count.
+#pragma omp parallel for schedule(dynamic, 4) if (n >= 16)
   for (std::size_t k = 0; k < n; ++k) {
     const StoneKinematics kin{P.velocity[k], P.angularVelocity[k], 2.0 * P.radius[k]};
     beta_[k] = dragCoefficient(local_[k], kin, P.radius[k] * p_.voidFraction.smoothing);
     Eigen::Vector3d torque;
     liftsAtStart_[k] = lifts(local_[k], kin, &torque);
     explicit_[k] = liftsAtStart_[k] + pending_[k];
+  }
+  for (std::size_t k = 0; k < n; ++k) {
     const Footprint& f = eps_.footprint(k);
     const double bl = beta_[k] / betaScale;
     const Eigen::Vector3d vl = P.velocity[k] * velocityScale, Fl = -explicit_[k] / forceScale();

@@ -21,14 +21,26 @@ enum class WallScheme { Staircase, Bouzidi };
 // The difference is given back to the cell's rest population (c_0 = 0: the momentum of the
 // interpolation is untouched), so each cell exchanges with the wall exactly the mass of halfway
 // bounce-back; the mass-conserving idea of Bao, Yuan & Schaefer (2008, J. Comput. Phys. 227).
+// The links are in cell order, and a pipe wall's cells lie apart on the grid: the loads of a link
+// miss the cache (perf: 30 % of a plain pipe step, most of it waiting on these loads), so the
+// populations of the link kPrefetchAhead links on are requested before they are needed.
+// lost: scratch of the caller, resized here (one per link), so that no step allocates.
 template <class L, class T>
 void applyNoSlipWall(const Block& b, const CellFlags& flags, const std::vector<WallLink>& links, WallScheme scheme,
-                     PdfField<L, T>& f, const std::array<double, 3>* wallVelocity = nullptr) {
+                     PdfField<L, T>& f, std::vector<double>& lost, const std::array<double, 3>* wallVelocity = nullptr) {
+  constexpr long kPrefetchAhead = 16;
   const long n = long(links.size());
   const bool interpolated = scheme == WallScheme::Bouzidi;
-  std::vector<double> lost(interpolated ? n : 0);  // per link: halfway value - interpolated value
+  lost.resize(interpolated ? n : 0);  // per link: halfway value - interpolated value
 #pragma omp parallel for schedule(static)
   for (long k = 0; k < n; ++k) {
+    if (k + kPrefetchAhead < n) {
+      const WallLink& a = links[k + kPrefetchAhead];
+      __builtin_prefetch(&f(a.q, a.cell));
+      __builtin_prefetch(&f(L::opp[a.q], a.cell));
+      __builtin_prefetch(&f(a.q, a.cell - b.offset(L::c[a.q])));
+      __builtin_prefetch(&f(L::opp[a.q], a.cell + b.offset(L::c[a.q])), 1);
+    }
     const WallLink& l = links[k];
     const int q = l.q, o = L::opp[q];
     const std::size_t x = l.cell;

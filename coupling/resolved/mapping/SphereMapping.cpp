@@ -20,22 +20,26 @@ double linkFraction(const Eigen::Vector3d& p, const Eigen::Vector3d& c, const Ei
 
 }  // namespace
 
-SphereMapping::SphereMapping(const lbm::Fluid& fluid) : owner_(fluid.block().cellCount(), -1) {}
+SphereMapping::SphereMapping(const lbm::Fluid& fluid)
+    : owner_(fluid.block().cellCount(), -1), next_(fluid.block().cellCount(), -1) {}
 
 void SphereMapping::restore(lbm::Fluid& fluid, std::vector<std::int32_t> owners) {
   if (owners.size() != owner_.size())
     throw std::runtime_error("sphere mapping checkpoint holds " + std::to_string(owners.size()) + " cells, the lattice " +
                              std::to_string(owner_.size()));
   owner_ = std::move(owners);
+  owned_.clear();
   for (std::size_t i = 0; i < owner_.size(); ++i)
-    if (owner_[i] >= 0) fluid.setCellType(i, lbm::CellType::Solid);
+    if (owner_[i] >= 0) fluid.setCellType(i, lbm::CellType::Solid), owned_.push_back(i);
 }
 
+// The work is proportional to the spheres' bounding boxes and the owned cells, not to the grid:
+// next_ is all -1 between calls, and only the cells a box touched are set and reset.
 MappingChange SphereMapping::map(lbm::Fluid& fluid, const std::vector<LatticeSphere>& spheres) {
   const auto& b = fluid.block();
   const lbm::LatticeInfo L = fluid.lattice();
   MappingChange change;
-  std::vector<std::int32_t> next(owner_.size(), -1);
+  std::vector<std::size_t> touched;  // cells inside some sphere, possibly repeated
   for (std::size_t k = 0; k < spheres.size(); ++k) {
     const auto& s = spheres[k];
     int lo[3], hi[3];
@@ -49,36 +53,44 @@ MappingChange SphereMapping::map(lbm::Fluid& fluid, const std::vector<LatticeSph
           const std::size_t i = b.index(x, y, z);
           const lbm::CellType t = fluid.flags()[i];
           if (t != lbm::CellType::Fluid && owner_[i] < 0) continue;  // walls, inlet, ... stay
-          if ((cellCentre(b, i) - s.centre).squaredNorm() < s.radius * s.radius) next[i] = std::int32_t(k);
+          if ((cellCentre(b, i) - s.centre).squaredNorm() < s.radius * s.radius) {
+            next_[i] = std::int32_t(k);  // a later sphere wins a shared cell
+            touched.push_back(i);
+          }
         }
   }
-  // Covered and uncovered cells.
-  for (std::size_t i = 0; i < owner_.size(); ++i) {
-    if (next[i] >= 0 && owner_[i] < 0) {
+  std::sort(touched.begin(), touched.end());
+  touched.erase(std::unique(touched.begin(), touched.end()), touched.end());
+  // Covered cells, in cell order.
+  for (std::size_t i : touched) {
+    if (owner_[i] < 0) {
       ++change.covered;
       for (int q = 0; q < L.Q; ++q) change.massRemoved += fluid.population(q, i);
       fluid.setCellType(i, lbm::CellType::Solid);
     }
   }
-  const auto previous = owner_;
-  owner_ = next;
+  // Uncovered cells, in cell order; owner_ still holds the last mapping, next_ this one.
   const auto isFree = [&](std::size_t nb) {
-    return fluid.flags()[nb] == lbm::CellType::Fluid && owner_[nb] < 0 && previous[nb] < 0;  // not refilled this step
+    return fluid.flags()[nb] == lbm::CellType::Fluid && next_[nb] < 0 && owner_[nb] < 0;  // not refilled this step
   };
-  for (std::size_t i = 0; i < owner_.size(); ++i) {
-    if (previous[i] >= 0 && owner_[i] < 0) {
+  for (std::size_t i : owned_) {
+    if (next_[i] < 0) {
       ++change.uncovered;
       fluid.setCellType(i, lbm::CellType::Fluid);
-      const std::size_t k = std::size_t(previous[i]);  // sphere indices persist between steps
+      const std::size_t k = std::size_t(owner_[i]);  // sphere indices persist between steps
       const LatticeSphere resting{cellCentre(b, i), Eigen::Vector3d::Zero(), Eigen::Vector3d::Zero(), 0.0};
       refillCell(fluid, i, k < spheres.size() ? spheres[k] : resting, isFree);  // a removed sphere: at rest
       for (int q = 0; q < L.Q; ++q) change.massAdded += fluid.population(q, i);
     }
   }
-  // Links from fluid cells into sphere cells.
+  for (std::size_t i : owned_) owner_[i] = -1;
+  for (std::size_t i : touched) owner_[i] = next_[i], next_[i] = -1;
+  owned_ = std::move(touched);
+  // Links from fluid cells into sphere cells, by sphere cell and direction. Their order is free:
+  // a link reads populations of fluid cells and writes one of its sphere cell, so no link reads
+  // what another wrote (MomentumExchange.cpp); it fixes only the order of each stone's force sum.
   links_.clear();
-  for (std::size_t i = 0; i < owner_.size(); ++i) {
-    if (owner_[i] < 0) continue;
+  for (std::size_t i : owned_) {
     for (int q = 1; q < L.Q; ++q) {
       const std::size_t f = i - b.offset(L.c[q]);  // fluid cell whose link along c_q ends in i
       if (fluid.flags()[f] != lbm::CellType::Fluid || !b.isInterior(b.coords(f)[0], b.coords(f)[1], b.coords(f)[2]))
@@ -88,9 +100,6 @@ MappingChange SphereMapping::map(lbm::Fluid& fluid, const std::vector<LatticeSph
       links_.push_back({std::uint32_t(f), std::uint8_t(q), owner_[i], linkFraction(cellCentre(b, f), c, s.centre, s.radius)});
     }
   }
-  std::sort(links_.begin(), links_.end(), [](const SphereLink& a, const SphereLink& b) {
-    return a.cell != b.cell ? a.cell < b.cell : a.q < b.q;
-  });
   return change;
 }
 

@@ -39,7 +39,9 @@ class SphereMapping {
   void restore(lbm::Fluid& fluid, std::vector<std::int32_t> owners);
 
  private:
-  std::vector<std::int32_t> owner_;
+  std::vector<std::int32_t> owner_;  // per cell: owning sphere or -1
+  std::vector<std::int32_t> next_;   // per cell, scratch of map(): all -1 between calls
+  std::vector<std::size_t> owned_;   // the cells with owner_ >= 0, ascending
   std::vector<SphereLink> links_;
 };
 
