@@ -8,8 +8,13 @@ std::vector<HydroLoad> exchangeMomentum(lbm::Fluid& fluid, const std::vector<Lat
                                         const std::vector<SphereLink>& links, SphereBoundary scheme) {
   const auto& b = fluid.block();
   const lbm::LatticeInfo L = fluid.lattice();
-  std::vector<HydroLoad> load(spheres.size());
-  for (const SphereLink& l : links) {
+  const long n = long(links.size());
+  std::vector<HydroLoad> perLink(static_cast<std::size_t>(n));
+  // Links in parallel: each reads fluid cells and writes one population of its own sphere cell,
+  // which no link reads (SphereMapping.cpp).
+#pragma omp parallel for schedule(static) if (n >= 4096)
+  for (long k = 0; k < n; ++k) {
+    const SphereLink& l = links[std::size_t(k)];
     const int q = l.q, o = L.opp[q];
     const Eigen::Vector3d c(L.c[q][0], L.c[q][1], L.c[q][2]);
     const auto g = b.coords(l.cell);
@@ -28,9 +33,14 @@ std::vector<HydroLoad> exchangeMomentum(lbm::Fluid& fluid, const std::vector<Lat
                                                   behindFlows ? fluid.population(q, behind) : 0.0, behindFlows, moving);
     fluid.setPopulation(o, l.cell + b.offset(L.c[q]), bounced);
     const Eigen::Vector3d dF = fq * (c - uw) - bounced * (-c - uw);
-    HydroLoad& h = load[std::size_t(l.sphere)];
-    h.force += dF;
-    h.torque += (xw - s.centre).cross(dF);
+    perLink[std::size_t(k)] = {dF, (xw - s.centre).cross(dF)};
+  }
+  // The sums in link order, one thread: the same for every thread count.
+  std::vector<HydroLoad> load(spheres.size());
+  for (long k = 0; k < n; ++k) {
+    HydroLoad& h = load[std::size_t(links[std::size_t(k)].sphere)];
+    h.force += perLink[std::size_t(k)].force;
+    h.torque += perLink[std::size_t(k)].torque;
   }
   return load;
 }

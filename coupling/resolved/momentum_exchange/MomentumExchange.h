@@ -23,8 +23,8 @@ struct HydroLoad {
   Eigen::Vector3d torque = Eigen::Vector3d::Zero();
 };
 
-// Applies the bounce-back of every link and returns the force and torque per sphere. Serial in a
-// fixed link order, so the sums are deterministic.
+// Applies the bounce-back of every link and returns the force and torque per sphere. The links
+// run in parallel, the sums in a fixed link order, so the loads are deterministic.
 std::vector<HydroLoad> exchangeMomentum(lbm::Fluid& fluid, const std::vector<LatticeSphere>& spheres,
                                         const std::vector<SphereLink>& links, SphereBoundary scheme);
 
