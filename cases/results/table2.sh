@@ -67,7 +67,7 @@ cp "$out"/report/*.png "$doc"/
 {
   echo "# Table 2 analogue: the water experiment by the paper's protocol (reproduce: \`sh cases/results/table2.sh\`)"
   echo
-  echo "Sizes run: $sizes mm. Overrides: ${3:-none}. Discussion: docs/unresolved.md, \"The water experiment by the paper's protocol\"."
+  echo "Sizes in $out: $(ls -d "$out"/d*mm_u* | sed -e 's|.*/d\([0-9]*\)mm_u.*|\1|' | sort -n | uniq | tr '\n' ' ')mm (this pass: $sizes). Overrides: ${3:-none}. Discussion: docs/unresolved.md, \"The water experiment by the paper's protocol\"."
   tail -n +2 "$out/report.md" | sed -e "s|(report/|($(basename "$doc")/|g"
 } > "$doc.md"
 echo "report: $out/report.md, $doc.md"
