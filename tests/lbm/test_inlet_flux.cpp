@@ -11,9 +11,9 @@
 // walls the pipe carried 1.3 % (R = 6.67) and 0.8 % (R = 10) less than asked here, 6.7 % in the
 // paper's water pipe with LES (29.3 against 31.4 kg/s at 1 m/s), and this test failed.
 // The flux across a face is counted link by link (Fluid::massFluxZ), so a steady, mass-conserving
-// pipe carries the inflow exactly: measured 1.00000 in every TRT case (tolerance 0.5 %). The
-// k-epsilon case loses mass along its wall (below): 1 %, measured 0.2-0.55 %. The steady state is
-// checked by the spread between three planes. (Until 2026-12-17 the flux was the cell-centre sum rho u_z:
+// pipe carries the inflow exactly: measured 1.00000 in every case, k-epsilon included (tolerance
+// 0.5 %: the inlet profile's flux sum is exact, the rest is round-off and the end of the start's
+// transient). The steady state is checked by the spread between three planes (0.1 %). (Until 2026-12-17 the flux was the cell-centre sum rho u_z:
 // 0.06 % low at R = 6.67 and 10, 1.4 % at R = 4.5, and +2 to +6 % next to a wall-function wall.)
 #include <gtest/gtest.h>
 
@@ -54,17 +54,23 @@ void expectFluxIsUTimesPipeArea(const Case& c) {
   // through the eddy viscosity, over ~3x longer.
   for (int s = 0, n = c.kEpsilon ? 9000 : 3000; s < n; ++s) fluid->step();
   const double expected = U * std::numbers::pi * c.radius * c.radius;
+  // The flux of one step carries a period-2 oscillation where tau is close to 1/2 (the k-epsilon
+  // case: tau = 0.500013; the odd-even mode of the lattice is barely damped there): +-0.2 % at
+  // plane 4 growing to +-0.55 % at plane 20, alternating sign every step, while each plane's mass
+  // balance (mass change = flux in - flux out) holds to round-off and the moving wall-function
+  // wall adds no mass to any cell (2026-12-17). One step alone read 0.99795, 0.99600, 0.99445 and
+  // looked like a sink at the wall; the mean of two consecutive steps is 1.000000 at all three.
+  double flux[3];
+  const int planes[3] = {4, 12, 20};
+  for (int k = 0; k < 3; ++k) flux[k] = fluid->massFluxZ(planes[k]);
+  fluid->step();
   double lo = 1e300, hi = -1e300;
-  for (int z : {4, 12, 20}) {
-    const double ratio = fluid->massFluxZ(z) / expected;
+  for (int k = 0; k < 3; ++k) {
+    const double ratio = 0.5 * (flux[k] + fluid->massFluxZ(planes[k])) / expected;
     lo = std::min(lo, ratio), hi = std::max(hi, ratio);
-    EXPECT_NEAR(ratio, 1.0, c.kEpsilon ? 1e-2 : 5e-3) << "plane " << z;
+    EXPECT_NEAR(ratio, 1.0, 5e-3) << "plane " << planes[k];
   }
-  // k-epsilon: steady (the total mass constant to 1e-8 over the last 5000 steps), but the flux falls
-  // along the pipe, 0.99795, 0.99600, 0.99445 at planes 4, 12, 20 (2026-12-17): a mass sink of about
-  // 0.02 % per plane at the wall-function wall, not found yet (its moving-wall term is tangential to
-  // each cell's lattice normal, which adds no mass). Bounded here at 0.4 %.
-  EXPECT_LT(hi - lo, c.kEpsilon ? 4e-3 : 1e-3) << "not steady";
+  EXPECT_LT(hi - lo, 1e-3) << "not steady";
   std::printf("%s, %s walls, %s, R = %.3f cells: flux / (U pi R^2) = %.5f .. %.5f\n", m.describe().c_str(),
               c.wall == WallScheme::Bouzidi ? "Bouzidi" : "staircase",
               c.profile == InletProfile::Plug ? "plug" : "developed", c.radius, lo, hi);
@@ -86,7 +92,8 @@ TEST(InletFlux, DevelopedProfileStaircaseWallsAndD3Q27) {
 
 // The k-epsilon wall function moves the wall at the log-law slip velocity: the cell-centre flux
 // estimate used before counted that wall momentum and read +2 to +5 % here (+6 % in the water
-// group runs); counted link by link the pipe carries 0.9945-0.9980 of U pi R^2.
+// group runs); counted link by link, as the mean of two steps (above), the pipe carries U pi R^2.
 TEST(InletFlux, KEpsilonWallFunctions) {
   expectFluxIsUTimesPipeArea({LatticeKind::D3Q19, WallScheme::Bouzidi, InletProfile::Plug, 0.1 / 0.015, true});
 }
+
