@@ -2,7 +2,7 @@
 # Reproduces docs/results.md: the paper's single-stone size family (15-75 mm, slurry, Eq. 13 ramp,
 # unresolved route on the default scene's 15 mm cells) as one sweep, a 30 mm group (Cv 3.0 %) on a
 # 0.6 m section (cases/unresolved/slurry_group_30mm_section.toml, Eq. 14 staircase),
-# then the report, copied into docs/. About 20 minutes on 2 cores (4 for the sweep, ~15 for the group). The other families (30 kg groups, Cv 2.7-24 %, the water
+# then the report, copied into docs/. About 12 minutes on 2 cores (2 for the sweep, 4 and 5.5 for the two groups). The other families (30 kg groups, Cv 2.7-24 %, the water
 # experiment 10-50 mm) are sweeps of the same kind over cases/unresolved/*.toml and take hours.
 #   sh cases/results/run.sh [OUT]      (default OUT: out/results)
 set -eu
@@ -28,24 +28,29 @@ cp "$out"/report/*.png docs/results/
 - Only the unresolved route: the single-stone family (15, 30, 50, 75 mm; the default scene: slurry,
   15 mm cells, a 0.6 m section, Eq. 13 ramp to 2 m/s at 10 s) and one 30 mm group of 3.4 kg (91
   stones, Cv 3.0 % of a 0.6 m section; the paper's 8.1 % would be 9 kg here; a group leaves a
-  shorter section sooner, so its "80 % out" is not the paper's 2 m criterion). The other group sizes, the
-  concentration family Cv 2.7-24 % for 30 mm and the water experiment 10-50 mm (Table 2) are
-  sweeps of the same command over `cases/unresolved/water_group_20mm.toml`-like scenes; one group
-  run takes ~15 min here (docs/unresolved.md), so they are not in this report yet. The resolved
+  shorter section sooner, so its "80 % out" is not the paper's 2 m criterion). The water
+  experiment 20-50 mm (Table 2) has its own report, docs/table2.md and docs/table2_ganser.md
+  (`cases/results/table2.sh`). The other group sizes and the concentration family Cv 2.7-24 %
+  for 30 mm are sweeps of the same command; one group run takes 4-10 min here, a family some
+  hours, so they are not in this report yet. The resolved
   route at 16+ cells per diameter costs hours per size on 2 cores (docs/crosscheck.md for one
   20 mm pair at 8 cells per diameter).
 - "group" for a single stone is the time the stone left the 0.6 m section (80 % of the mass out).
-- The 30 mm group (measured 2026-12-16: 853 s wall): 80 % out at 0.70 m/s at Cv 3.0 %, where the
-  paper's Fig. 11 gives about 1.1 m/s (2.7 %; 0.70 m/s belongs to 8.1 %): lower than the paper, on a
-  shorter section (0.6 m against 2 m) that a lifted group leaves sooner; its stages by the rule of coupling/analysis/Stages.h are
-  jumping to 0.55, delivery 0.60-0.70, then the few stones left rock on the screen (jumping
-  0.75-0.80) until delivery from 0.85 m/s; the paper's suspension (0.4-0.75) and uniform
-  (0.75-0.95) stages do not appear: in a 0.6 m section a lifted stone leaves instead of hanging in
-  the pipe. 6792 collisions in total.
+- The 30 mm group (measured 2026-12-17, after the inflow fix: 244 s wall): 80 % out at 0.70 m/s
+  at Cv 3.0 %, where the paper's Fig. 11 gives about 1.1 m/s (2.7 %; 0.70 m/s belongs to 8.1 %):
+  lower than the paper, on a shorter section (0.6 m against 2 m) that a lifted group leaves
+  sooner; onset 0.55 m/s (0.60 before the inflow fix). Its stages by the rule of
+  coupling/analysis/Stages.h are jumping to 0.50, uniform 0.55, delivery 0.60-0.65, then the few
+  stones left rock on the screen (jumping 0.70-0.80, 0.90) between short deliveries until
+  delivery from 0.95 m/s; the paper's suspension (0.4-0.75) does not appear: in a 0.6 m section a
+  lifted stone leaves instead of hanging in the pipe. 6916 collisions in total.
 - At the paper's concentration (9 kg, 240 stones, Cv 8.0 % of the section, `slurry_group_30mm_cv8`,
-  546 s wall): onset 0.45 m/s, 80 % out at 0.75 m/s against the paper's 0.70 (Fig. 10, 30 kg in
-  2 m): +7 %. Stages: jumping to 0.45, uniform 0.50-0.60, delivery 0.65-0.75 (then the last stones
-  on the screen), against the paper's jumping 0.1-0.3, suspension 0.4-0.75, uniform 0.75-0.95.
+  327 s wall): onset 0.45 m/s, 80 % out at 0.75 m/s against the paper's 0.70 (Fig. 10, 30 kg in
+  2 m): +7 %. Stages: jumping to 0.45, uniform 0.50-0.60, delivery 0.65-0.90, against the
+  paper's jumping 0.1-0.3, suspension 0.4-0.75, uniform 0.75-0.95.
+- The single-stone family (2026-12-17): 15 / 30 / 50 / 75 mm lifted at 0.47 / 0.81 / 1.21 / 1.52
+  m/s (before the inflow fix 0.49 / 0.81 / 1.24 / 1.58), against the paper's 1.00 m/s at 30 mm
+  and 1.68 m/s at 75 mm: -19 % and -10 %.
 - Collisions (Fig. 11, right) are this code's count of contact starts over the whole run; the
   paper's 20 / 523 / 615 are a "collision frequency" of unstated window and definition: the two
   agree in growing with Cv, not in magnitude.
