@@ -1,8 +1,8 @@
 #!/bin/sh
 # Reproduces docs/results.md: the paper's single-stone size family (15-75 mm, slurry, Eq. 13 ramp,
-# unresolved route on the default scene's 15 mm cells) as one sweep, a 30 mm group (Cv 3.0 %) on a
+# unresolved route on the default scene's 15 mm cells) as one sweep, 30 mm groups (Cv 3.0, 8.0, 18.7, 24 %) on a
 # 0.6 m section (cases/unresolved/slurry_group_30mm_section.toml, Eq. 14 staircase),
-# then the report, copied into docs/. About 12 minutes on 2 cores (2 for the sweep, 4 and 5.5 for the two groups). The other families (30 kg groups, Cv 2.7-24 %, the water
+# then the report, copied into docs/. About 40 minutes on 2 cores (2 for the sweep, 4 and 5.5 for the Cv 3 and 8 % groups, ~12 each for 18.7 and 24 %). The other families (30 kg groups, Cv 2.7-24 %, the water
 # experiment 10-50 mm) are sweeps of the same kind over cases/unresolved/*.toml and take hours.
 #   sh cases/results/run.sh [OUT]      (default OUT: out/results)
 set -eu
@@ -15,24 +15,31 @@ group="$out/runs/slurry_group_30mm"
 group8="$out/runs/slurry_group_30mm_cv8"  # the paper's Cv 8.1 %: 9 kg in the 0.6 m section (~9 min)
 [ -f "$group8/summary.json" ] || ./build/ballast run cases/unresolved/slurry_group_30mm_section.toml \
   --set stones.total_mass_kg=9.0 --set run.end_time_s=55 --set checkpoint.every_s=0 --out "$group8" -q
+# The concentration family (Fig. 11): 21 and 27 kg are the paper's Cv 18.7 and 24 % of the 0.6 m
+# section (560 and 720 stones, ~12 min each; the staircase reaches 0.80 m/s at 49 s).
+for cv in 18.7:21.0 24:27.0; do
+  run="$out/runs/slurry_group_30mm_cv$(echo "$cv" | cut -d: -f1)"
+  [ -f "$run/summary.json" ] || ./build/ballast run cases/unresolved/slurry_group_30mm_section.toml \
+    --set stones.total_mass_kg=$(echo "$cv" | cut -d: -f2) --set run.end_time_s=49 --set checkpoint.every_s=0 --out "$run" -q
+done
 ./build/ballast report "$out"
 rm -rf docs/results && mkdir -p docs/results
 cp "$out"/report/*.png docs/results/
 {
-  echo "# Results: single-stone size family and the 30 mm group (reproduce: \`sh cases/results/run.sh\`)"
+  echo "# Results: single-stone size family and the 30 mm groups against Cv (reproduce: \`sh cases/results/run.sh\`)"
   tail -n +2 "$out/report.md" | sed -e 's|(report/|(results/|g'
   cat <<'NOTE'
 
 ## What this report does not hold yet
 
 - Only the unresolved route: the single-stone family (15, 30, 50, 75 mm; the default scene: slurry,
-  15 mm cells, a 0.6 m section, Eq. 13 ramp to 2 m/s at 10 s) and one 30 mm group of 3.4 kg (91
-  stones, Cv 3.0 % of a 0.6 m section; the paper's 8.1 % would be 9 kg here; a group leaves a
-  shorter section sooner, so its "80 % out" is not the paper's 2 m criterion). The water
+  15 mm cells, a 0.6 m section, Eq. 13 ramp to 2 m/s at 10 s) and 30 mm groups of 3.4, 9, 21 and
+  27 kg (Cv 3.0, 8.0, 18.7, 24 % of a 0.6 m section; a group leaves a shorter section sooner, so
+  its "80 % out" is not the paper's 2 m criterion). The water
   experiment 20-50 mm (Table 2) has its own report, docs/table2.md and docs/table2_ganser.md
-  (`cases/results/table2.sh`). The other group sizes and the concentration family Cv 2.7-24 %
-  for 30 mm are sweeps of the same command; one group run takes 4-10 min here, a family some
-  hours, so they are not in this report yet. The resolved
+  (`cases/results/table2.sh`). The 30 kg groups of the size family on the 2 m pipe are sweeps of the same
+  command; one group run takes 4-10 min on the 0.6 m section, hours on 2 m, so they are not in
+  this report yet. The resolved
   route at 16+ cells per diameter costs hours per size on 2 cores (docs/crosscheck.md for one
   20 mm pair at 8 cells per diameter).
 - "group" for a single stone is the time the stone left the 0.6 m section (80 % of the mass out).
@@ -48,6 +55,15 @@ cp "$out"/report/*.png docs/results/
   327 s wall): onset 0.45 m/s, 80 % out at 0.75 m/s against the paper's 0.70 (Fig. 10, 30 kg in
   2 m): +7 %. Stages: jumping to 0.45, uniform 0.50-0.60, delivery 0.65-0.90, against the
   paper's jumping 0.1-0.3, suspension 0.4-0.75, uniform 0.75-0.95.
+- The concentration family (Fig. 11; 2026-12-17, 3.4 / 9 / 21 / 27 kg, Cv 3.0 / 8.0 / 18.7 /
+  24 % of the 0.6 m section, 244 / 327 / 498 / 567 s wall): 80 % out at 0.70 / 0.75 / 0.70 /
+  0.70 m/s, onset 0.55 / 0.45 / 0.40 / 0.40 m/s. The paper's group pick-up falls from 1.1 m/s at
+  2.7 % to 0.42 m/s at 18.7 % and then levels off; ours stays at 0.70-0.75 m/s: **the paper's
+  trend is not reproduced.** The onset falls with Cv as the paper's pick-up does, and the
+  collision count grows and saturates (6.9e3, 7.9e4, 1.9e5, 2.5e5), as the paper's frequency does
+  (20, 523, 615). On this short section the criterion is how fast the last 20 % drain (the last
+  stones rock on the screen), which a denser bed does not shorten; the paper's 2 m pipe and
+  30 kg groups are a run of hours per point here.
 - The single-stone family (2026-12-17): 15 / 30 / 50 / 75 mm lifted at 0.47 / 0.81 / 1.21 / 1.52
   m/s (before the inflow fix 0.49 / 0.81 / 1.24 / 1.58), against the paper's 1.00 m/s at 30 mm
   and 1.68 m/s at 75 mm: -19 % and -10 %.
