@@ -2,8 +2,8 @@
 # Reproduces docs/results.md: the paper's single-stone size family (15-75 mm, slurry, Eq. 13 ramp,
 # unresolved route on the default scene's 15 mm cells) as one sweep, 30 mm groups (Cv 3.0, 8.0, 18.7, 24 %) on a
 # 0.6 m section (cases/unresolved/slurry_group_30mm_section.toml, Eq. 14 staircase),
-# then the report, copied into docs/. About 40 minutes on 2 cores (2 for the sweep, 4 and 5.5 for the Cv 3 and 8 % groups, ~12 each for 18.7 and 24 %). The other families (30 kg groups, Cv 2.7-24 %, the water
-# experiment 10-50 mm) are sweeps of the same kind over cases/unresolved/*.toml and take hours.
+# then the report, copied into docs/. About 40 minutes on 2 cores (2 for the sweep, 4 and 5.5 for the Cv 3 and 8 % groups, ~12 each for 18.7 and 24 %). The 30 kg groups on the 2 m pipe are sweeps of the same kind and take hours; the water
+# experiment (Table 2) is cases/results/table2.sh.
 #   sh cases/results/run.sh [OUT]      (default OUT: out/results)
 set -eu
 cd "$(dirname "$0")/../.."
