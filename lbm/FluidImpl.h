@@ -148,8 +148,10 @@ class FluidImpl final : public Fluid {
   // block): the post-collision populations of this block's Fluid cells whose link crosses the face
   // into a Fluid (or neighbour-block Ghost) cell, upwards minus downwards. A link that ends at a wall
   // bounces back on the face and carries nothing across, so in a steady flow every face carries the
-  // inflow exactly; the cell-centre sum rho u_z, used before 2026-12-17, counted the momentum a
-  // moving wall-function wall gives its cells and read 6 % high in the k-epsilon water pipes.
+  // inflow exactly, over two steps: near tau = 1/2 one step's value oscillates with period two
+  // (tests/lbm/test_inlet_flux.cpp). The cell-centre sum rho u_z, used before 2026-12-17, counted
+  // the momentum a moving wall-function wall gives its cells and read 6 % high in the k-epsilon
+  // water pipes.
   double massFluxZ(int z) const override {
     double flux = 0.0;
     for (int q = 1; q < L::Q; ++q) {

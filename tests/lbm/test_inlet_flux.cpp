@@ -13,8 +13,9 @@
 // The flux across a face is counted link by link (Fluid::massFluxZ), so a steady, mass-conserving
 // pipe carries the inflow exactly: measured 1.00000 in every case, k-epsilon included (tolerance
 // 0.5 %: the inlet profile's flux sum is exact, the rest is round-off and the end of the start's
-// transient). The steady state is checked by the spread between three planes (0.1 %). (Until 2026-12-17 the flux was the cell-centre sum rho u_z:
-// 0.06 % low at R = 6.67 and 10, 1.4 % at R = 4.5, and +2 to +6 % next to a wall-function wall.)
+// transient). The steady state is checked by the spread between three planes (0.1 %). (Until
+// 2026-12-17 the flux was the cell-centre sum rho u_z: 0.06 % low at R = 6.67 and 10, 1.4 % at
+// R = 4.5, and +2 to +6 % next to a wall-function wall.)
 #include <gtest/gtest.h>
 
 #include <cmath>
