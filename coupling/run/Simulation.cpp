@@ -88,9 +88,10 @@ Simulation::Simulation(Scene scene, RunOptions options, const Decompose& decompo
   geometry_ = makeGeometry(scene_, derived_);
   const std::array<int, 3>& n = derived_.cells;
   if (decompose) halo_ = decompose(geometry_->periodic());
-  if (blocks() > 1 && scene_.stones.enabled)
-    throw CaseError("[stones] on " + std::to_string(blocks()) + " MPI ranks: stones across ranks are not implemented "
-                    "yet (docs/scaling.md); run scenes with stones on one rank (plain `ballast run`)");
+  if (blocks() > 1 && scene_.stones.enabled && scene_.coupling.resolved)
+    throw CaseError("[stones] of the resolved route (coupling.route = \"resolved\") on " + std::to_string(blocks()) +
+                    " MPI ranks: resolved stones across ranks are not implemented yet (docs/scaling.md); run them on "
+                    "one rank (plain `ballast run`), or the unresolved route on several");
   for (int r = 0; halo_ && r < blocks(); ++r)  // the flux series reads two planes of one block
     if (halo_->blockOf(r, n).size[2] < 2)
       throw CaseError("the pipe's " + std::to_string(n[2]) + " planes over " + std::to_string(blocks()) +
@@ -159,7 +160,10 @@ void Simulation::buildStones(const CheckpointData* restart) {
     resolved_ = std::make_unique<ResolvedCoupling>(*fluid_, stones_->world(), p);
     return;
   }
-  coupling_ = std::make_unique<UnresolvedCoupling>(*fluid_, stones_->world(), unresolvedParams(scene_, derived_));
+  // Every block holds every stone (a replicated DEM, UnresolvedCoupling.h); one block's periodic
+  // axes wrap onto itself.
+  const lbm::HaloPtr blocks = halo_ ? halo_ : std::make_shared<lbm::PeriodicSelf>(geometry_->periodic());
+  coupling_ = std::make_unique<UnresolvedCoupling>(*fluid_, stones_->world(), unresolvedParams(scene_, derived_), blocks);
   coupling_->initializeFluidAtRest();
 }
 
@@ -217,7 +221,7 @@ void Simulation::writeVtk() {
       pvd_.add(time(), 0, base + ".pvti");
     }
   }
-  if (stones_) {
+  if (stones_ && root()) {  // every block holds the same stones
     std::snprintf(name, sizeof name, "vtk/stones_%08lld.vtp", (long long)fluid_->steps());
     vtkNew<vtkXMLPolyDataWriter> stoneWriter;
     writeVtkAtomically(options_.out / name, *stoneWriter, dem::particlePolyData(stones_->world().particles()));
@@ -341,6 +345,7 @@ void Simulation::writeSummary(const RunResult& r) {
             {"wall_y_star_mean", wallCells > 0 ? sumOverBlocks(st.yPlusMean * double(st.wallCells)) / wallCells : 0.0},
             {"transport_substeps", st.subSteps}};
   }
+  const double clamped = coupling_ ? sumOverBlocks(double(coupling_->voidFraction().clampedCells())) : 0.0;
   if (!root()) return;
   const auto& d = derived_;
   const auto& n = d.cells;
@@ -399,7 +404,7 @@ void Simulation::writeSummary(const RunResult& r) {
     results["stones_in_pipe"] = s.inPipe;
     results["residual_mass_fraction"] = s.residualMassFraction;
     results["collisions_total"] = s.collisions;
-    if (coupling_) results["cells_at_void_fraction_minimum"] = coupling_->voidFraction().clampedCells();
+    if (coupling_) results["cells_at_void_fraction_minimum"] = std::llround(clamped);
     results["pickup"] = pickUpJson();
   }
   if (!rans.is_null()) results["rans"] = rans;

@@ -15,8 +15,9 @@ constexpr double cs2 = 1.0 / 3.0;
 
 }  // namespace
 
-UnresolvedCoupling::UnresolvedCoupling(lbm::Fluid& fluid, dem::World& world, UnresolvedParams params)
-    : fluid_(fluid), world_(world), p_(std::move(params)), eps_(fluid.block(), fluid.flags(), p_.voidFraction) {
+UnresolvedCoupling::UnresolvedCoupling(lbm::Fluid& fluid, dem::World& world, UnresolvedParams params, lbm::HaloPtr blocks)
+    : fluid_(fluid), world_(world), p_(std::move(params)), blocks_(std::move(blocks)),
+      eps_(fluid.block(), fluid.flags(), p_.voidFraction, blocks_.get()), sums_(blocks_.get()) {
   if (!fluid_.model().volumeAveraged)
     throw std::invalid_argument("unresolved coupling: the fluid model must be volume-averaged");
   if (p_.dx_m <= 0.0 || p_.dt_s <= 0.0) throw std::invalid_argument("unresolved coupling: dx and dt must be > 0");
@@ -52,7 +53,9 @@ double UnresolvedCoupling::forceScale() const {
 
 // The cell states the stones need (their footprints and, with `neighbours`, the cells next to
 // them), one re-collision per cell, in parallel: a footprint of ~200 cells shared by many stones
-// would otherwise re-collide each cell once per stone and neighbour.
+// would otherwise re-collide each cell once per stone and neighbour. With `neighbours` the cells
+// of every linked face are taken too, and their velocity and density fill the ghosts (the
+// neighbours of a footprint cell at a block face are the next block's cells).
 void UnresolvedCoupling::snapshot(bool neighbours) {
   const auto& b = fluid_.block();
   const std::size_t cells = b.cellCount();
@@ -67,7 +70,13 @@ void UnresolvedCoupling::snapshot(bool neighbours) {
         need_[c + b.offset(d)] = need_[c - b.offset(d)] = 1;
       }
     }
-  velocity_.resize(cells);
+  const bool exchange = neighbours && blocks_;
+  for (int axis = 0; exchange && axis < 3; ++axis)
+    for (int side = 0; side < 2; ++side)
+      if (blocks_->linked(axis, side))  // the face plane sent across `side`: paired with the other side's ghosts
+        lbm::forEachGhost(b, axis, 1 - side, [&](std::size_t, std::size_t i) { need_[i] = 1; });
+  for (auto& v : velocity_) v.resize(cells);
+  rho_.resize(cells);
   gammaDot_.resize(cells);
   nu_.resize(cells);
   const auto& flags = fluid_.flags();
@@ -79,62 +88,77 @@ void UnresolvedCoupling::snapshot(bool neighbours) {
   for (std::size_t i = 0; i < cells; ++i) {
     if (!need_[i] || flags[i] != lbm::CellType::Fluid) continue;
     const lbm::CellState s = fluid_.cell(i);
-    velocity_[i] = Eigen::Vector3d(s.u[0], s.u[1], s.u[2]) / eps_.epsilon()[i];
+    for (int a = 0; a < 3; ++a) velocity_[std::size_t(a)][i] = s.u[std::size_t(a)] / eps_.epsilon()[i];
+    rho_[i] = fluid_.density(i);
     gammaDot_[i] = s.gammaDot;
     nu_[i] = m.powerLaw ? law.nu(s.gammaDot) : m.nu;
   }
+  if (exchange) lbm::exchangeFields(b, *blocks_, {&velocity_[0], &velocity_[1], &velocity_[2], &rho_}, haloBuffers_);
 }
 
-// Velocity, vorticity, convective acceleration and viscosity averaged with the footprint's
-// weights. Derivatives are central differences of the cell values; across a Wall neighbour the
-// velocity is the wall's (zero), every other non-Fluid neighbour repeats the cell's own value.
-LocalFluid UnresolvedCoupling::average(const Footprint& f) const {
+// Whether a neighbour's snapshot holds the fluid there: a Fluid cell, or a ghost the exchange filled.
+bool UnresolvedCoupling::known(std::size_t i) const {
+  const lbm::CellType t = fluid_.flags()[i];
+  return t == lbm::CellType::Fluid || (t == lbm::CellType::Ghost && blocks_);
+}
+
+Eigen::Vector3d UnresolvedCoupling::velocity(std::size_t i) const {
+  return {velocity_[0][i], velocity_[1][i], velocity_[2][i]};
+}
+
+// What footprint cell n adds to the stone's 12 sums: velocity, vorticity, convective acceleration
+// (3 each), viscosity, shear rate and eps, weighted. Derivatives are central differences of the
+// cell values; across a Wall neighbour the velocity is the wall's (zero), every other neighbour
+// whose fluid is not known repeats the cell's own value.
+void UnresolvedCoupling::addCell(const Footprint& f, std::size_t n, double* sums) const {
   const auto& b = fluid_.block();
-  const auto& flags = fluid_.flags();
-  const auto& e = eps_.epsilon();
-  const double u0 = p_.dx_m / p_.dt_s;                                   // m/s per lattice speed
-  const double nu0 = p_.dx_m * p_.dx_m / p_.dt_s;                         // m^2/s per lattice viscosity
+  const std::size_t i = f.cell[n];
+  const double wt = f.weight[n];
+  const Eigen::Vector3d ui = velocity(i);
+  Eigen::Matrix3d grad;  // grad(a, b) = d u_b / d x_a
+  for (int a = 0; a < 3; ++a) {
+    int c[3] = {0, 0, 0};
+    c[a] = 1;
+    Eigen::Vector3d uu[2];
+    const std::size_t nb[2] = {i + b.offset(c), i - b.offset(c)};
+    for (int k = 0; k < 2; ++k) {
+      if (known(nb[k])) uu[k] = velocity(nb[k]);
+      else uu[k] = fluid_.flags()[nb[k]] == lbm::CellType::Wall ? Eigen::Vector3d::Zero() : ui;
+    }
+    grad.row(a) = 0.5 * (uu[0] - uu[1]).transpose();
+  }
+  const Eigen::Vector3d w(grad(1, 2) - grad(2, 1), grad(2, 0) - grad(0, 2), grad(0, 1) - grad(1, 0));
+  const Eigen::Vector3d conv = grad.transpose() * ui;
+  for (int a = 0; a < 3; ++a) sums[a] += wt * ui[a], sums[3 + a] += wt * w[a], sums[6 + a] += wt * conv[a];
+  sums[9] += wt * nu_[i];
+  sums[10] += wt * gammaDot_[i];
+  sums[11] += wt * eps_.epsilon()[i];
+}
+
+// The 12 sums of addCell in SI units.
+LocalFluid UnresolvedCoupling::localFluid(const double* s) const {
+  const double u0 = p_.dx_m / p_.dt_s;            // m/s per lattice speed
+  const double nu0 = p_.dx_m * p_.dx_m / p_.dt_s;  // m^2/s per lattice viscosity
   LocalFluid out;
   out.density_kg_m3 = p_.fluidDensity_kg_m3;
-  Eigen::Vector3d u = Eigen::Vector3d::Zero(), w = Eigen::Vector3d::Zero(), conv = Eigen::Vector3d::Zero();
-  double nu = 0.0, eps = 0.0, gamma = 0.0;
-  for (std::size_t n = 0; n < f.cell.size(); ++n) {
-    const std::size_t i = f.cell[n];
-    const double wt = f.weight[n];
-    const Eigen::Vector3d& ui = velocity_[i];
-    u += wt * ui;
-    nu += wt * nu_[i];
-    gamma += wt * gammaDot_[i];
-    eps += wt * e[i];
-    Eigen::Matrix3d grad;  // grad(a, b) = d u_b / d x_a
-    for (int a = 0; a < 3; ++a) {
-      int c[3] = {0, 0, 0};
-      c[a] = 1;
-      Eigen::Vector3d uu[2];
-      const std::size_t nb[2] = {i + b.offset(c), i - b.offset(c)};
-      for (int k = 0; k < 2; ++k) {
-        if (flags[nb[k]] == lbm::CellType::Fluid) uu[k] = velocity_[nb[k]];
-        else uu[k] = flags[nb[k]] == lbm::CellType::Wall ? Eigen::Vector3d::Zero() : ui;
-      }
-      grad.row(a) = 0.5 * (uu[0] - uu[1]).transpose();
-    }
-    w += wt * Eigen::Vector3d(grad(1, 2) - grad(2, 1), grad(2, 0) - grad(0, 2), grad(0, 1) - grad(1, 0));
-    conv += wt * grad.transpose() * ui;
-  }
-  out.velocity = u * u0;
-  out.vorticity = w / p_.dt_s;
-  out.convection = conv * u0 * u0 / p_.dx_m;
-  out.viscosity_Pa_s = p_.fluidDensity_kg_m3 * nu * nu0;
-  out.shearRate_1_s = gamma / p_.dt_s;
-  out.eps = eps;
+  out.velocity = Eigen::Vector3d(s[0], s[1], s[2]) * u0;
+  out.vorticity = Eigen::Vector3d(s[3], s[4], s[5]) / p_.dt_s;
+  out.convection = Eigen::Vector3d(s[6], s[7], s[8]) * u0 * u0 / p_.dx_m;
+  out.viscosity_Pa_s = p_.fluidDensity_kg_m3 * s[9] * nu0;
+  out.shearRate_1_s = s[10] / p_.dt_s;
+  out.eps = s[11];
   return out;
 }
 
 void UnresolvedCoupling::sampleFluid() {
   snapshot(true);
+  all_.resize(spheres_.size());
+  for (std::size_t k = 0; k < all_.size(); ++k) all_[k] = k;
+  constexpr int width = 12;
+  sums_.sum(all_, width, [&](std::size_t k) -> const Footprint& { return eps_.footprint(k); },
+            [&](std::size_t k, std::size_t n, double* acc) { addCell(eps_.footprint(k), n, acc); }, summed_);
   local_.resize(spheres_.size());
-#pragma omp parallel for schedule(dynamic, 4)
-  for (std::size_t k = 0; k < spheres_.size(); ++k) local_[k] = average(eps_.footprint(k));
+  for (std::size_t k = 0; k < spheres_.size(); ++k) local_[k] = localFluid(&summed_[k * width]);
 }
 
 // The fluid state a drag law sees at relative velocity r: for a power-law slurry the viscosity
@@ -196,18 +220,20 @@ void UnresolvedCoupling::writeFluidFields() {
   Eigen::Vector3d pressure = Eigen::Vector3d::Zero();
   for (std::size_t i = 0; i < cells; ++i) {
     if (!(e[i] < 1.0) || flags[i] != lbm::CellType::Fluid) continue;
-    const double here = fluid_.density(i);
+    const double here = rho_[i];
     for (int a = 0; a < 3; ++a) {
       int c[3] = {0, 0, 0};
       c[a] = 1;
       const std::size_t up = i + b.offset(c), down = i - b.offset(c);
-      const double ru = flags[up] == lbm::CellType::Fluid ? fluid_.density(up) : here;
-      const double rd = flags[down] == lbm::CellType::Fluid ? fluid_.density(down) : here;
+      const double ru = known(up) ? rho_[up] : here;
+      const double rd = known(down) ? rho_[down] : here;
       S[a][i] = (1.0 - e[i]) * cs2 * 0.5 * (ru - rd);
       pressure[a] += S[a][i];
     }
   }
-  balance_.pressureCorrection = pressure * forceScale();
+  std::vector<double> p{pressure[0], pressure[1], pressure[2]};
+  if (blocks_) blocks_->sumOverBlocks(p);
+  balance_.pressureCorrection = Eigen::Vector3d(p[0], p[1], p[2]) * forceScale();
 
   beta_.assign(n, 0.0);
   explicit_.assign(n, Eigen::Vector3d::Zero());
@@ -249,12 +275,14 @@ void UnresolvedCoupling::implicitDragOnStones() {
   uNew_.assign(P.size(), Eigen::Vector3d::Zero());
   implicit_.assign(P.size(), Eigen::Vector3d::Zero());
   snapshot(false);
-#pragma omp parallel for schedule(dynamic, 4)
+  sums_.sum(all_, 3, [&](std::size_t k) -> const Footprint& { return eps_.footprint(k); },
+            [&](std::size_t k, std::size_t n, double* acc) {
+              const Footprint& f = eps_.footprint(k);
+              for (int a = 0; a < 3; ++a) acc[a] += f.weight[n] * velocity_[std::size_t(a)][f.cell[n]];
+            },
+            summed_);
   for (std::size_t k = 0; k < P.size(); ++k) {
-    const Footprint& f = eps_.footprint(k);
-    Eigen::Vector3d u = Eigen::Vector3d::Zero();
-    for (std::size_t m = 0; m < f.cell.size(); ++m) u += f.weight[m] * velocity_[f.cell[m]];
-    uNew_[k] = u * u0;
+    uNew_[k] = Eigen::Vector3d(summed_[3 * k], summed_[3 * k + 1], summed_[3 * k + 2]) * u0;
     implicit_[k] = beta_[k] * (uNew_[k] - P.velocity[k]);
   }
 }

@@ -1,4 +1,5 @@
 #pragma once
+#include <array>
 #include <memory>
 // The unresolved route's CFD-DEM loop (paper Sec. 2.3), one fluid step at a time:
 //   1. void fraction eps from the stones (mapping/VoidFraction.h) and the fluid they displaced
@@ -31,9 +32,11 @@
 #include "coupling/unresolved/forces/Drag.h"
 #include "coupling/unresolved/forces/DragTable.h"
 #include "coupling/unresolved/forces/LocalFluid.h"
+#include "coupling/unresolved/mapping/FootprintSums.h"
 #include "coupling/unresolved/mapping/VoidFraction.h"
 #include "dem/World.h"
 #include "lbm/Fluid.h"
+#include "lbm/grid/Halo.h"
 
 namespace ballast::coupling {
 
@@ -77,8 +80,13 @@ struct ExchangeBalance {
 
 class UnresolvedCoupling {
  public:
-  // The fluid must have model().volumeAveraged.
-  UnresolvedCoupling(lbm::Fluid& fluid, dem::World& world, UnresolvedParams params);
+  // The fluid must have model().volumeAveraged. `blocks`: the fluid's halo (the one makeFluid
+  // got; null: one block, ghosts unused). With a pipe split into blocks along its axis, every
+  // block holds all the stones (a replicated DEM, docs/scaling.md): each maps them onto its own
+  // cells, the per-stone sums over the cells are made over all blocks, bit for bit as on one
+  // block (mapping/FootprintSums.h), and every block integrates the same stones with the same
+  // loads. Every call is then collective.
+  UnresolvedCoupling(lbm::Fluid& fluid, dem::World& world, UnresolvedParams params, lbm::HaloPtr blocks = nullptr);
 
   // Fluid at rest, eps from the stones' current positions.
   void initializeFluidAtRest();
@@ -87,7 +95,7 @@ class UnresolvedCoupling {
   const VoidFraction& voidFraction() const { return eps_; }
   // Per stone, as sampled before the last fluid step.
   const std::vector<LocalFluid>& localFluid() const { return local_; }
-  const ExchangeBalance& balance() const { return balance_; }
+  const ExchangeBalance& balance() const { return balance_; }  // over all blocks
 
   // Checkpoint: the footprint anchors and the deferred exchange (the fluid's fields are in its
   // own state, the stones' in the DEM's). import after the World and the fluid are restored.
@@ -101,7 +109,10 @@ class UnresolvedCoupling {
   void writeFluidFields();
   void implicitDragOnStones();
   void subcycle();
-  LocalFluid average(const Footprint& f) const;
+  void addCell(const Footprint& f, std::size_t n, double* sums) const;
+  LocalFluid localFluid(const double* sums) const;
+  bool known(std::size_t neighbour) const;
+  Eigen::Vector3d velocity(std::size_t cell) const;
   void snapshot(bool neighbours);
   double dragCoefficient(const LocalFluid& f, const StoneKinematics& s, double kernelRadius_m) const;
   LocalFluid atSlip(const LocalFluid& f, const StoneKinematics& s, const Eigen::Vector3d& relative) const;
@@ -111,7 +122,12 @@ class UnresolvedCoupling {
   lbm::Fluid& fluid_;
   dem::World& world_;
   UnresolvedParams p_;
+  lbm::HaloPtr blocks_;
   VoidFraction eps_;
+  FootprintSums sums_;
+  std::vector<std::size_t> all_;  // 0 .. stones - 1
+  std::vector<double> summed_;
+  lbm::HaloBuffers haloBuffers_;
   std::vector<LatticeSphere> spheres_;
   std::vector<LocalFluid> local_;
   // Per stone, in the order of the step's start: drag coefficient (kg/s), explicit force whose
@@ -119,11 +135,11 @@ class UnresolvedCoupling {
   std::vector<double> beta_;
   std::vector<Eigen::Vector3d> explicit_, implicit_, uNew_, liftsAtStart_;
   std::vector<Eigen::Vector3d> pending_;  // per stone, in the order after the last step
-  // Per cell, where need_: the interstitial velocity, shear rate and apparent viscosity (lattice
-  // units) of the fluid.
+  // Per cell, where need_: the interstitial velocity, density, shear rate and apparent viscosity
+  // (lattice units) of the fluid; velocity and density also in the ghosts of linked faces.
   std::vector<char> need_;
-  std::vector<Eigen::Vector3d> velocity_;
-  std::vector<double> gammaDot_, nu_;
+  std::array<std::vector<double>, 3> velocity_;
+  std::vector<double> rho_, gammaDot_, nu_;
   ExchangeBalance balance_;
   int subcycles_ = 1;
 };

@@ -28,6 +28,10 @@ class PlaneExchange {
   // block must agree on).
   virtual double sumOverBlocks(double local) const { return local; }
   virtual double maxOverBlocks(double local) const { return local; }
+  // Element by element, in place: every block ends with the same sums (a block that holds no
+  // part of an element contributes 0, and x + 0 is exact, so an element one block fills alone
+  // arrives unchanged).
+  virtual void sumOverBlocks(std::vector<double>& /*values*/) const {}
   // Which block this is among blockCount() (MPI: its rank) and where block b lies in a global grid
   // of `cells`, so that a run can name the pieces of its output and let one block write the rest.
   virtual int rank() const { return 0; }

@@ -44,6 +44,10 @@ double MpiPlaneExchange::sumOverBlocks(double local) const {
   return global;
 }
 
+void MpiPlaneExchange::sumOverBlocks(std::vector<double>& values) const {
+  if (!values.empty()) MPI_Allreduce(MPI_IN_PLACE, values.data(), int(values.size()), MPI_DOUBLE, MPI_SUM, cart_);
+}
+
 double MpiPlaneExchange::maxOverBlocks(double local) const {
   double global = 0.0;
   MPI_Allreduce(&local, &global, 1, MPI_DOUBLE, MPI_MAX, cart_);

@@ -33,6 +33,7 @@ class MpiPlaneExchange final : public PlaneExchange {
                 std::vector<double>& fromLow, std::vector<double>& fromHigh) override;
   double sumOverBlocks(double local) const override;
   double maxOverBlocks(double local) const override;
+  void sumOverBlocks(std::vector<double>& values) const override;
   int rank() const override { return rank_; }
   int blockCount() const override { return dims_[0] * dims_[1] * dims_[2]; }
   Block blockOf(int b, std::array<int, 3> cells) const override;

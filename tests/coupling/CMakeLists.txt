@@ -122,11 +122,23 @@ if(BALLAST_MPI AND PVPYTHON)
     WORKING_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR})
   set_tests_properties(paraview_opens_decomposed_fluid PROPERTIES LABELS "mpi;paraview" TIMEOUT 300
     ENVIRONMENT "OMP_NUM_THREADS=1;OMPI_ALLOW_RUN_AS_ROOT=1;OMPI_ALLOW_RUN_AS_ROOT_CONFIRM=1")
-  # `mpirun -np 2 ballast-mpi run` against `ballast run` (tests/coupling/run/mpi_run.sh).
+  # `mpirun -np N ballast-mpi run` against `ballast run` (tests/coupling/run/mpi_run.sh): the tiny
+  # slurry pipe on 2 ranks, and the tiny stone pipe (unresolved route, replicated DEM) on 2 and 4
+  # ranks with its stones resting across the block faces (screen at 0.13 m: the two kernels span
+  # planes 11-17 of 30, so both stones straddle the face between planes 14 and 15 of 2 blocks and
+  # two faces of 4 blocks).
+  set(mpi_run sh ${PROJECT_SOURCE_DIR}/tests/coupling/run/mpi_run.sh $<TARGET_FILE:ballast> $<TARGET_FILE:ballast-mpi>
+      ${MPIEXEC_EXECUTABLE} ${PVPYTHON})
   add_test(NAME ballast_run_on_two_ranks
-    COMMAND sh ${PROJECT_SOURCE_DIR}/tests/coupling/run/mpi_run.sh $<TARGET_FILE:ballast> $<TARGET_FILE:ballast-mpi>
-      ${MPIEXEC_EXECUTABLE} ${PVPYTHON} ${PROJECT_SOURCE_DIR}/tests/coupling/output/tiny_pipe.toml ranks_run
+    COMMAND ${mpi_run} ${PROJECT_SOURCE_DIR}/tests/coupling/output/tiny_pipe.toml ranks_run 0.5 1.0 2
     WORKING_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR})
-  set_tests_properties(ballast_run_on_two_ranks PROPERTIES LABELS "mpi;paraview" TIMEOUT 300
+  foreach(np 2 4)
+    add_test(NAME ballast_stones_on_${np}_ranks
+      COMMAND ${mpi_run} ${PROJECT_SOURCE_DIR}/tests/coupling/run/tiny_stone_pipe.toml stones_ranks_run_${np} 0.2 0.4 ${np}
+        --set stones.screen_height_m=0.13
+      WORKING_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR})
+  endforeach()
+  set_tests_properties(ballast_run_on_two_ranks ballast_stones_on_2_ranks ballast_stones_on_4_ranks PROPERTIES
+    LABELS "mpi;paraview" TIMEOUT 300
     ENVIRONMENT "OMP_NUM_THREADS=1;OMPI_ALLOW_RUN_AS_ROOT=1;OMPI_ALLOW_RUN_AS_ROOT_CONFIRM=1")
 endif()

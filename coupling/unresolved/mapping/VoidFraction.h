@@ -15,8 +15,11 @@
 #include <vector>
 
 #include "coupling/resolved/mapping/LatticeSphere.h"
+#include "coupling/unresolved/mapping/Footprint.h"
+#include "coupling/unresolved/mapping/FootprintSums.h"
 #include "lbm/grid/Block.h"
 #include "lbm/grid/CellFlags.h"
+#include "lbm/grid/PlaneExchange.h"
 
 namespace ballast::coupling {
 
@@ -33,15 +36,14 @@ struct VoidFractionParams {
   double remapShift = 0.01;
 };
 
-// The cells a stone's volume sits in and their weights (sum 1).
-struct Footprint {
-  std::vector<std::size_t> cell;
-  std::vector<double> weight;
-};
 
 class VoidFraction {
  public:
-  VoidFraction(const lbm::Block& block, const lbm::CellFlags& flags, VoidFractionParams params);
+  // blocks: the fluid's halo when the pipe is split into blocks along its axis (null: one block).
+  // The footprints' weights are then normalised over all blocks (FootprintSums.h), and map() is
+  // collective: every block calls it with the same spheres.
+  VoidFraction(const lbm::Block& block, const lbm::CellFlags& flags, VoidFractionParams params,
+               const lbm::PlaneExchange* blocks = nullptr);
 
   // Spheres in lattice units (LatticeSphere: centre in global cell coordinates, radius in cells).
   // A stone keeps its footprint until it has moved remapShift from where it was last mapped.
@@ -53,8 +55,8 @@ class VoidFraction {
 
   const std::vector<double>& epsilon() const { return eps_; }  // per cell of the block
   const Footprint& footprint(std::size_t stone) const { return footprints_[stone]; }
-  double solidVolume() const;  // sum over cells of 1 - eps before clamping (cells^3)
-  std::size_t clampedCells() const { return clamped_; }
+  double solidVolume() const;  // sum over this block's cells of 1 - eps before clamping (cells^3)
+  std::size_t clampedCells() const { return clamped_; }  // in this block
 
  private:
   Footprint footprintOf(const LatticeSphere& s) const;
@@ -63,6 +65,7 @@ class VoidFraction {
   lbm::Block block_;
   const lbm::CellFlags& flags_;
   VoidFractionParams p_;
+  FootprintSums sums_;
   std::vector<Footprint> footprints_;
   std::vector<LatticeSphere> anchors_;
   std::vector<double> solid_, eps_;

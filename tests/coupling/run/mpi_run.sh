@@ -1,35 +1,42 @@
 #!/bin/sh
-# `ballast run` on two MPI ranks (issue 8): the same scene run by plain `ballast` and by
-# `mpirun -np 2 ballast-mpi` (the fluid split along the pipe axis). The fluid fields at every
-# output are bit-identical (ParaView reads the .pvti of the pieces, check_ranks_run.py); the series'
-# sums over the blocks agree to round-off (their summation order differs: 1e-12 of each column's
-# largest value); a two-rank run stopped at its checkpoint and restarted ends with the same
-# series.csv, byte for byte, and the same fields as the uninterrupted one.
-# Usage: mpi_run.sh BALLAST BALLAST_MPI MPIEXEC PVPYTHON CASE WORKDIR
+# `ballast run` on several MPI ranks (issue 8): the same scene run by plain `ballast` and by
+# `mpirun -np RANKS ballast-mpi` (the fluid split along the pipe axis; stones, when the scene has
+# them, held by every rank: a replicated DEM, coupling/unresolved/UnresolvedCoupling.h). The fluid
+# fields and the stones at the last output are bit-identical (ParaView reads the .pvti of the
+# pieces and the stones' .vtp, check_ranks_run.py); so is every stone column of the series, while
+# the fluid's sums over the blocks agree to round-off (their summation order differs: 1e-12 of
+# each column's largest value); a run on RANKS stopped at its checkpoint (STOP_S) and restarted
+# ends with the same series.csv, byte for byte, and the same fields as the uninterrupted one.
+# Usage: mpi_run.sh BALLAST BALLAST_MPI MPIEXEC PVPYTHON CASE WORKDIR STOP_S END_S RANKS [--set K=V ...]
 set -eu
-ballast=$1 mpi=$2 mpiexec=$3 pvpython=$4 case=$5 work=$6
+ballast=$1 mpi=$2 mpiexec=$3 pvpython=$4 case=$5 work=$6 stop=$7 end=$8 ranks=$9
+shift 9
 here=$(dirname "$0")
 rm -rf "$work" && mkdir -p "$work"
-"$ballast" run "$case" --out "$work/one" -q
-"$mpiexec" -np 2 --oversubscribe "$mpi" run "$case" --out "$work/two" -q
-"$mpiexec" -np 2 --oversubscribe "$mpi" run "$case" --set run.end_time_s=0.5 --out "$work/restarted" -q
-"$mpiexec" -np 2 --oversubscribe "$mpi" run --restart "$work/restarted" --set run.end_time_s=1.0 -q
-# A checkpoint of two blocks refuses a one-rank restart, naming the rank count.
-if "$ballast" run --restart "$work/two" -q 2> "$work/refused.txt"; then
-  echo "a one-rank restart of a two-rank checkpoint was accepted"; exit 1
+"$ballast" run "$case" "$@" --set run.end_time_s="$end" --out "$work/one" -q
+"$mpiexec" -np "$ranks" --oversubscribe "$mpi" run "$case" "$@" --set run.end_time_s="$end" --out "$work/many" -q
+"$mpiexec" -np "$ranks" --oversubscribe "$mpi" run "$case" "$@" --set run.end_time_s="$stop" --out "$work/restarted" -q
+"$mpiexec" -np "$ranks" --oversubscribe "$mpi" run --restart "$work/restarted" --set run.end_time_s="$end" -q
+# A checkpoint of several blocks refuses a one-rank restart, naming the rank count.
+if "$ballast" run --restart "$work/many" -q 2> "$work/refused.txt"; then
+  echo "a one-rank restart of a $ranks-rank checkpoint was accepted"; exit 1
 fi
-grep -q "mpirun -np 2" "$work/refused.txt"
-cmp "$work/two/series.csv" "$work/restarted/series.csv"
-python3 - "$work/one/series.csv" "$work/two/series.csv" <<'PY'
+grep -q "mpirun -np $ranks" "$work/refused.txt"
+cmp "$work/many/series.csv" "$work/restarted/series.csv"
+python3 - "$work/one/series.csv" "$work/many/series.csv" <<'PY'
 import csv, sys
 a, b = (list(csv.DictReader(open(f))) for f in sys.argv[1:3])
 assert len(a) == len(b) > 10, (len(a), len(b))
+stone = ("stone", "residual", "collisions")
 for col in a[0]:
+    if col.startswith(stone):  # the same stones on every rank, loaded with the same sums
+        assert [r[col] for r in a] == [r[col] for r in b], f"series column {col}: not bit-identical to one rank"
+        continue
     x, y = [float(r[col]) for r in a], [float(r[col]) for r in b]
     scale = max(1e-300, max(abs(v) for v in x))
     worst = max(abs(p - q) for p, q in zip(x, y)) / scale
-    assert worst <= 1e-12, f"series column {col}: two ranks differ from one by {worst:.3g} of its largest value"
-print(f"series.csv: {len(a)} rows, every column within 1e-12 of the one-rank run")
+    assert worst <= 1e-12, f"series column {col}: several ranks differ from one by {worst:.3g} of its largest value"
+print(f"series.csv: {len(a)} rows, stone columns bit-identical, the others within 1e-12 of the one-rank run")
 PY
-"$pvpython" "$here/../output/check_ranks_run.py" "$work/one" "$work/two" "$work/restarted"
-echo "two ranks: fluid bit-identical to one rank, series to round-off, restart bit for bit"
+"$pvpython" "$here/../output/check_ranks_run.py" "$work/one" "$work/many" "$work/restarted"
+echo "$ranks ranks: fluid and stones bit-identical to one rank, series to round-off, restart bit for bit"
