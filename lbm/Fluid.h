@@ -112,6 +112,12 @@ class Fluid {
   virtual double* massSource() = 0;
 
   virtual CellState cell(std::size_t index) const = 0;
+  // cell(index).u alone: the moments and the forcing's velocity, without the viscosity solve.
+  virtual std::array<double, 3> velocity(std::size_t index) const = 0;
+  // The shear rate the last collision of the cell settled on: with a power law the kernel's own
+  // per-cell state (cell(index).gammaDot to the Newton tolerance, without solving again), else
+  // cell(index).gammaDot.
+  virtual double shearRate(std::size_t index) const = 0;
   // The k-epsilon fields and statistics when model().rans is on, else null.
   virtual const KEpsilonTransport* rans() const = 0;
   // Mass per step crossing the face between the interior planes z and z + 1 (local indices, both in

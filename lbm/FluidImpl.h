@@ -119,13 +119,8 @@ class FluidImpl final : public Fluid {
   // lattice the last step read) without storing, so every derived quantity matches the kernel
   // (with RANS up to the nu_t update that followed the step).
   CellState cell(std::size_t i) const override {
-    const Offsets<L> off(block_);
-    double f[L::Q];
-    for (int q = 0; q < L::Q; ++q) f[q] = dst_(q, i - off.d[q]);
-    double rho, j[3];
-    moments<L>(f, rho, j);
-    double F[3], uk[3];
-    kernel_.forcing.velocityAndForce(i, rho, j, uk, F);
+    double f[L::Q], rho, uk[3], F[3];
+    pulledMoments(i, f, rho, uk, F);
     const double ie = kernel_.forcing.invEps(i);
     CellState s;
     s.rho = rho;
@@ -142,6 +137,16 @@ class FluidImpl final : public Fluid {
     s.gammaDot = r.gammaDot;
     s.nu = (r.tau - 0.5) / 3.0;
     return s;
+  }
+  double shearRate(std::size_t i) const override {
+    if constexpr (Relaxation::needsState) return shear_[i];
+    else return cell(i).gammaDot;
+  }
+  std::array<double, 3> velocity(std::size_t i) const override {
+    double f[L::Q], rho, F[3];
+    std::array<double, 3> u;
+    pulledMoments(i, f, rho, u.data(), F);
+    return u;
   }
 
   // Mass the next streaming moves across the face between local planes z and z + 1 (both in this
@@ -260,6 +265,15 @@ class FluidImpl final : public Fluid {
   const Kernel& kernel() const { return kernel_; }
 
  private:
+  // The populations cell i pulled in the last step (still in dst_), their density, the velocity
+  // the forcing gives them and its force.
+  void pulledMoments(std::size_t i, double* f, double& rho, double* uk, double* F) const {
+    const Offsets<L> off(block_);
+    for (int q = 0; q < L::Q; ++q) f[q] = dst_(q, i - off.d[q]);
+    double j[3];
+    moments<L>(f, rho, j);
+    kernel_.forcing.velocityAndForce(i, rho, j, uk, F);
+  }
   FluidModel model_;
   Block block_;
   std::shared_ptr<PlaneExchange> halo_;  // fills the ghost layer: periodic self-copies or neighbour ranks

@@ -1,5 +1,6 @@
 #include "coupling/unresolved/UnresolvedCoupling.h"
 
+#include <algorithm>
 #include <cmath>
 #include <stdexcept>
 #include <string>
@@ -52,29 +53,30 @@ double UnresolvedCoupling::forceScale() const {
 }
 
 // The cell states the stones need (their footprints and, with `neighbours`, the cells next to
-// them), one re-collision per cell, in parallel: a footprint of ~200 cells shared by many stones
-// would otherwise re-collide each cell once per stone and neighbour. With `neighbours` the cells
+// them), once per cell, in parallel: a footprint of ~200 cells shared by many stones would
+// otherwise re-collide each cell once per stone and neighbour. The velocity is the moments' (as
+// the collision's), the shear rate the one the last collision settled on (lbm::Fluid::shearRate). With `neighbours` the cells
 // of every linked face are taken too, and their velocity and density fill the ghosts (the
 // neighbours of a footprint cell at a block face are the next block's cells).
 void UnresolvedCoupling::snapshot(bool neighbours) {
   const auto& b = fluid_.block();
   const std::size_t cells = b.cellCount();
-  need_.assign(cells, 0);
+  need_.assign(cells, 0);  // 2: a footprint cell, 1: a neighbour of one or a face cell
   for (std::size_t k = 0; k < spheres_.size(); ++k)
-    for (std::size_t c : eps_.footprint(k).cell) {
-      need_[c] = 1;
-      if (!neighbours) continue;
+    for (std::size_t c : eps_.footprint(k).cell) need_[c] = 2;
+  auto neighbour = [&](std::size_t i) { need_[i] = std::max<char>(need_[i], 1); };
+  for (std::size_t k = 0; neighbours && k < spheres_.size(); ++k)
+    for (std::size_t c : eps_.footprint(k).cell)
       for (int a = 0; a < 3; ++a) {
         int d[3] = {0, 0, 0};
         d[a] = 1;
-        need_[c + b.offset(d)] = need_[c - b.offset(d)] = 1;
+        neighbour(c + b.offset(d)), neighbour(c - b.offset(d));
       }
-    }
   const bool exchange = neighbours && blocks_;
   for (int axis = 0; exchange && axis < 3; ++axis)
     for (int side = 0; side < 2; ++side)
       if (blocks_->linked(axis, side))  // the face plane sent across `side`: paired with the other side's ghosts
-        lbm::forEachGhost(b, axis, 1 - side, [&](std::size_t, std::size_t i) { need_[i] = 1; });
+        lbm::forEachGhost(b, axis, 1 - side, [&](std::size_t, std::size_t i) { neighbour(i); });
   for (auto& v : velocity_) v.resize(cells);
   rho_.resize(cells);
   gammaDot_.resize(cells);
@@ -84,21 +86,41 @@ void UnresolvedCoupling::snapshot(bool neighbours) {
   // the resolved flow, not of the slurry around a stone.
   const auto& m = fluid_.model();
   const lbm::PowerLawViscosity law = m.powerLaw ? lbm::PowerLawViscosity(m.powerLawK, m.powerLawN, m.nuMin, m.nuMax) : lbm::PowerLawViscosity();
+  // The needed cells sit where the stones are (a bed at the bottom): listed first, so that the
+  // threads share them, not the grid.
+  needed_.clear();
+  for (std::size_t i = 0; i < cells; ++i)
+    if (need_[i] && flags[i] == lbm::CellType::Fluid) needed_.push_back(i);
 #pragma omp parallel for schedule(static)
-  for (std::size_t i = 0; i < cells; ++i) {
-    if (!need_[i] || flags[i] != lbm::CellType::Fluid) continue;
-    const lbm::CellState s = fluid_.cell(i);
-    for (int a = 0; a < 3; ++a) velocity_[std::size_t(a)][i] = s.u[std::size_t(a)] / eps_.epsilon()[i];
-    rho_[i] = fluid_.density(i);
-    gammaDot_[i] = s.gammaDot;
-    nu_[i] = m.powerLaw ? law.nu(s.gammaDot) : m.nu;
+  for (std::size_t n = 0; n < needed_.size(); ++n) {
+    const std::size_t i = needed_[n];
+    const std::array<double, 3> u = fluid_.velocity(i);
+    if (neighbours && need_[i] == 2) {  // the sampled viscosity: at the collision's shear rate
+      gammaDot_[i] = fluid_.shearRate(i);
+      nu_[i] = m.powerLaw ? law.nu(gammaDot_[i]) : m.nu;
+    }
+    for (std::size_t a = 0; a < 3; ++a) velocity_[a][i] = u[a] / eps_.epsilon()[i];
+    if (neighbours) rho_[i] = fluid_.density(i);
   }
   if (exchange) lbm::exchangeFields(b, *blocks_, {&velocity_[0], &velocity_[1], &velocity_[2], &rho_}, haloBuffers_);
+  if (neighbours) localFluidOfCells();
+}
+
+// What each footprint cell adds to a stone's sums before its weight (fluidAt), once per cell:
+// a cell in a bed lies in the footprints of tens of stones.
+void UnresolvedCoupling::localFluidOfCells() {
+  slot_.resize(need_.size());
+  footprintCells_.clear();
+  for (std::size_t i : needed_)
+    if (need_[i] == 2) slot_[i] = std::uint32_t(footprintCells_.size()), footprintCells_.push_back(i);
+  cellFluid_.resize(footprintCells_.size() * kSampled);
+#pragma omp parallel for schedule(static)
+  for (std::size_t n = 0; n < footprintCells_.size(); ++n) fluidAt(footprintCells_[n], &cellFluid_[n * kSampled]);
 }
 
 // Whether a neighbour's snapshot holds the fluid there: a Fluid cell, or a ghost the exchange filled.
-bool UnresolvedCoupling::known(std::size_t i) const {
-  const lbm::CellType t = fluid_.flags()[i];
+bool UnresolvedCoupling::known(const lbm::CellFlags& flags, std::size_t i) const {
+  const lbm::CellType t = flags[i];
   return t == lbm::CellType::Fluid || (t == lbm::CellType::Ghost && blocks_);
 }
 
@@ -106,14 +128,13 @@ Eigen::Vector3d UnresolvedCoupling::velocity(std::size_t i) const {
   return {velocity_[0][i], velocity_[1][i], velocity_[2][i]};
 }
 
-// What footprint cell n adds to the stone's 12 sums: velocity, vorticity, convective acceleration
-// (3 each), viscosity, shear rate and eps, weighted. Derivatives are central differences of the
-// cell values; across a Wall neighbour the velocity is the wall's (zero), every other neighbour
-// whose fluid is not known repeats the cell's own value.
-void UnresolvedCoupling::addCell(const Footprint& f, std::size_t n, double* sums) const {
+// The fluid of cell i as a stone samples it (kSampled values): velocity, vorticity, convective
+// acceleration (3 each), viscosity, shear rate and eps. Derivatives are central differences of
+// the cell values; across a Wall neighbour the velocity is the wall's (zero), every other
+// neighbour whose fluid is not known repeats the cell's own value.
+void UnresolvedCoupling::fluidAt(std::size_t i, double* out) const {
   const auto& b = fluid_.block();
-  const std::size_t i = f.cell[n];
-  const double wt = f.weight[n];
+  const auto& flags = fluid_.flags();
   const Eigen::Vector3d ui = velocity(i);
   Eigen::Matrix3d grad;  // grad(a, b) = d u_b / d x_a
   for (int a = 0; a < 3; ++a) {
@@ -122,20 +143,20 @@ void UnresolvedCoupling::addCell(const Footprint& f, std::size_t n, double* sums
     Eigen::Vector3d uu[2];
     const std::size_t nb[2] = {i + b.offset(c), i - b.offset(c)};
     for (int k = 0; k < 2; ++k) {
-      if (known(nb[k])) uu[k] = velocity(nb[k]);
-      else uu[k] = fluid_.flags()[nb[k]] == lbm::CellType::Wall ? Eigen::Vector3d::Zero() : ui;
+      if (known(flags, nb[k])) uu[k] = velocity(nb[k]);
+      else uu[k] = flags[nb[k]] == lbm::CellType::Wall ? Eigen::Vector3d::Zero() : ui;
     }
     grad.row(a) = 0.5 * (uu[0] - uu[1]).transpose();
   }
   const Eigen::Vector3d w(grad(1, 2) - grad(2, 1), grad(2, 0) - grad(0, 2), grad(0, 1) - grad(1, 0));
   const Eigen::Vector3d conv = grad.transpose() * ui;
-  for (int a = 0; a < 3; ++a) sums[a] += wt * ui[a], sums[3 + a] += wt * w[a], sums[6 + a] += wt * conv[a];
-  sums[9] += wt * nu_[i];
-  sums[10] += wt * gammaDot_[i];
-  sums[11] += wt * eps_.epsilon()[i];
+  for (int a = 0; a < 3; ++a) out[a] = ui[a], out[3 + a] = w[a], out[6 + a] = conv[a];
+  out[9] = nu_[i];
+  out[10] = gammaDot_[i];
+  out[11] = eps_.epsilon()[i];
 }
 
-// The 12 sums of addCell in SI units.
+// The footprint's weighted sums of fluidAt, in SI units.
 LocalFluid UnresolvedCoupling::localFluid(const double* s) const {
   const double u0 = p_.dx_m / p_.dt_s;            // m/s per lattice speed
   const double nu0 = p_.dx_m * p_.dx_m / p_.dt_s;  // m^2/s per lattice viscosity
@@ -154,11 +175,15 @@ void UnresolvedCoupling::sampleFluid() {
   snapshot(true);
   all_.resize(spheres_.size());
   for (std::size_t k = 0; k < all_.size(); ++k) all_[k] = k;
-  constexpr int width = 12;
-  sums_.sum(all_, width, [&](std::size_t k) -> const Footprint& { return eps_.footprint(k); },
-            [&](std::size_t k, std::size_t n, double* acc) { addCell(eps_.footprint(k), n, acc); }, summed_);
+  sums_.sum(all_, int(kSampled), [&](std::size_t k) -> const Footprint& { return eps_.footprint(k); },
+            [&](std::size_t k, std::size_t n, double* acc) {
+              const Footprint& f = eps_.footprint(k);
+              const double* v = &cellFluid_[slot_[f.cell[n]] * kSampled];
+              for (std::size_t a = 0; a < kSampled; ++a) acc[a] += f.weight[n] * v[a];
+            },
+            summed_);
   local_.resize(spheres_.size());
-  for (std::size_t k = 0; k < spheres_.size(); ++k) local_[k] = localFluid(&summed_[k * width]);
+  for (std::size_t k = 0; k < spheres_.size(); ++k) local_[k] = localFluid(&summed_[k * kSampled]);
 }
 
 // The fluid state a drag law sees at relative velocity r: for a power-law slurry the viscosity
@@ -225,8 +250,8 @@ void UnresolvedCoupling::writeFluidFields() {
       int c[3] = {0, 0, 0};
       c[a] = 1;
       const std::size_t up = i + b.offset(c), down = i - b.offset(c);
-      const double ru = known(up) ? rho_[up] : here;
-      const double rd = known(down) ? rho_[down] : here;
+      const double ru = known(flags, up) ? rho_[up] : here;
+      const double rd = known(flags, down) ? rho_[down] : here;
       S[a][i] = (1.0 - e[i]) * cs2 * 0.5 * (ru - rd);
       pressure[a] += S[a][i];
     }

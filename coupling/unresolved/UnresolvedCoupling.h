@@ -1,5 +1,6 @@
 #pragma once
 #include <array>
+#include <cstdint>
 #include <memory>
 // The unresolved route's CFD-DEM loop (paper Sec. 2.3), one fluid step at a time:
 //   1. void fraction eps from the stones (mapping/VoidFraction.h) and the fluid they displaced
@@ -109,9 +110,11 @@ class UnresolvedCoupling {
   void writeFluidFields();
   void implicitDragOnStones();
   void subcycle();
-  void addCell(const Footprint& f, std::size_t n, double* sums) const;
+  static constexpr std::size_t kSampled = 12;  // values fluidAt gives per cell
+  void localFluidOfCells();
+  void fluidAt(std::size_t cell, double* out) const;
   LocalFluid localFluid(const double* sums) const;
-  bool known(std::size_t neighbour) const;
+  bool known(const lbm::CellFlags& flags, std::size_t neighbour) const;
   Eigen::Vector3d velocity(std::size_t cell) const;
   void snapshot(bool neighbours);
   double dragCoefficient(const LocalFluid& f, const StoneKinematics& s, double kernelRadius_m) const;
@@ -140,6 +143,9 @@ class UnresolvedCoupling {
   std::vector<char> need_;
   std::array<std::vector<double>, 3> velocity_;
   std::vector<double> rho_, gammaDot_, nu_;
+  std::vector<std::size_t> needed_, footprintCells_;  // the Fluid cells with need_, and those of footprints
+  std::vector<std::uint32_t> slot_;  // per footprint cell: its place in footprintCells_ and cellFluid_
+  std::vector<double> cellFluid_;    // fluidAt of each footprint cell
   ExchangeBalance balance_;
   int subcycles_ = 1;
 };

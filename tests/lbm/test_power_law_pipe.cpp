@@ -123,7 +123,7 @@ PipeResult runPipe(const ClampedPowerLaw& law, double G, double diameter) {
   PipeResult res{};
   res.steps = steps;
   res.tauMin = 1e30;
-  double num = 0.0, den = 0.0;
+  double num = 0.0, den = 0.0, worstShear = 0.0;
   for (int y = 0; y < n; ++y)
     for (int x = 0; x < n; ++x) {
       const std::size_t i = b.index(x, y, 0);
@@ -131,6 +131,13 @@ PipeResult runPipe(const ClampedPowerLaw& law, double G, double diameter) {
       const double px = x + 0.5 - 0.5 * n, py = y + 0.5 - 0.5 * n;
       const double ua = analyticVelocity(law, G / rho, R, std::sqrt(px * px + py * py));
       const CellState s = fluid->cell(i);
+      // The accessors that skip the re-collision (the unresolved coupling's snapshot): the
+      // moments' velocity is cell().u exactly; the shear rate the kernel settled on is cell()'s to
+      // the Newton tolerance (1e-12 relative, lbm/rheology/LocalRelaxation.h), since cell()
+      // starts its Newton from it.
+      const auto v = fluid->velocity(i);
+      EXPECT_TRUE(v[0] == s.u[0] && v[1] == s.u[1] && v[2] == s.u[2]) << "cell " << x << ", " << y;
+      worstShear = std::max(worstShear, std::abs(fluid->shearRate(i) - s.gammaDot) / s.gammaDot);
       num += (s.u[2] - ua) * (s.u[2] - ua);
       den += ua * ua;
       ++res.cells;
@@ -140,6 +147,7 @@ PipeResult runPipe(const ClampedPowerLaw& law, double G, double diameter) {
       res.tauMax = std::max(res.tauMax, s.tau);
       res.umaxLattice = std::max(res.umaxLattice, s.u[2]);
     }
+  EXPECT_LT(worstShear, 1e-11);
   res.umaxAnalytic = analyticVelocity(law, G / rho, R, 0.0);
   res.rho = rho;
   res.l2 = std::sqrt(num / den);

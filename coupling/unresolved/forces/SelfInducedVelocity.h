@@ -14,7 +14,9 @@
 // measured by the settling tests at Re 1-400 in tests/coupling/unresolved/).
 //
 // Given the sampled relative velocity w = u_s - u_b, the undisturbed one r solves
-// r = w + K(|r|) F(r); r is parallel to w and |r| (1 - K beta(|r|)) = |w| is solved by bisection.
+// r = w + K(|r|) F(r); r is parallel to w and |r| (1 - K beta(|r|)) = |w| is solved by the
+// Illinois variant of regula falsi (Dowell & Jarratt 1971, BIT 11): bracketing like bisection,
+// superlinear, to 1e-14 relative in about 8 evaluations of the drag law instead of bisection's 60.
 #include <Eigen/Core>
 #include <cmath>
 #include <functional>
@@ -38,11 +40,23 @@ Eigen::Vector3d undisturbedRelativeVelocity(const Eigen::Vector3d& sampled, cons
   // h(r) = r (1 - K(r) beta(r)) - w, increasing where K beta < 1 (always: K beta <= 6 R /(5 l)
   // in the Stokes limit, and the kernel is at least 1.5 R where this is used).
   auto h = [&](double r) { return r * (1.0 - selfInducedMobility(f.viscosity_Pa_s, f.density_kg_m3, l, r) * beta(r * e)) - w; };
-  double lo = w, hi = 2.0 * w;
-  for (int k = 0; k < 60 && h(hi) < 0.0; ++k) hi *= 2.0;
-  for (int it = 0; it < 60; ++it) {
-    const double mid = 0.5 * (lo + hi);
-    (h(mid) < 0.0 ? lo : hi) = mid;
+  double lo = w, hi = 2.0 * w, hLo = h(lo), hHi = h(hi);
+  for (int k = 0; k < 60 && hHi < 0.0; ++k) lo = hi, hLo = hHi, hi *= 2.0, hHi = h(hi);
+  int replaced = 0;  // the end the last step moved: -1 low, +1 high
+  for (int it = 0; it < 100 && hi - lo > 1e-14 * hi; ++it) {
+    double r = (lo * hHi - hi * hLo) / (hHi - hLo);
+    if (!(r > lo && r < hi)) r = 0.5 * (lo + hi);
+    const double hr = h(r);
+    if (hr == 0.0) return r * e;
+    if (hr < 0.0) {
+      lo = r, hLo = hr;
+      if (replaced == -1) hHi *= 0.5;  // the high end stayed twice: halve its value (Illinois)
+      replaced = -1;
+    } else {
+      hi = r, hHi = hr;
+      if (replaced == 1) hLo *= 0.5;
+      replaced = 1;
+    }
   }
   return 0.5 * (lo + hi) * e;
 }

@@ -1,12 +1,14 @@
 // The unresolved route's force models (coupling/unresolved/forces/) against their closed forms:
 // Stokes drag and its eps scaling (paper Eqs. 6-8), the Newton regime, Ergun's pressure drop from
-// Gidaspow's law, Stokes' rotational drag 8 pi mu a^3 Omega, and the lift directions.
+// Gidaspow's law, Stokes' rotational drag 8 pi mu a^3 Omega, the lift directions, and the
+// self-induced velocity correction's root.
 #include <gtest/gtest.h>
 
 #include <cmath>
 
 #include "coupling/unresolved/forces/Drag.h"
 #include "coupling/unresolved/forces/Lift.h"
+#include "coupling/unresolved/forces/SelfInducedVelocity.h"
 
 using namespace ballast::coupling;
 
@@ -111,4 +113,39 @@ TEST(Lift, SaffmanMagnitudeInSimpleShear) {
   const Eigen::Vector3d F = saffmanLift(f, s);
   EXPECT_NEAR(F.y() / (1.61 * d * d * std::sqrt(1e-3 * 1000 * G) * U), 1.0, 1e-12);
   EXPECT_GT(F.y(), 0.0);
+}
+
+// The undisturbed slip r of the self-induced correction (forces/SelfInducedVelocity.h) solves
+// |r| (1 - K(|r|) beta(r)) = |w| along w.
+// - Stokes limit (rho = 0, so K = 1 / (5 pi mu l), and beta = 3 pi mu d constant): the closed form
+//   |r| = |w| / (1 - 3 d / (5 l)). With l = 1.5 d that is |w| / 0.6; 1e-13 relative is the solver's
+//   1e-14 bracket and round-off.
+// - Schiller-Naumann at Re 1-1e4 with the advective blend: the residual of the equation must
+//   vanish to 1e-12 of |w| (the drag law is smooth, so a 1e-14 bracket gives that).
+TEST(SelfInducedVelocity, SolvesItsEquationStokesClosedFormAndSchillerNaumann) {
+  const double mu = 0.01, d = 0.03, l = 1.5 * d;
+  const Eigen::Vector3d w(0.01, -0.02, 0.05);
+  LocalFluid stokes;
+  stokes.viscosity_Pa_s = mu, stokes.density_kg_m3 = 0.0;
+  const auto constant = [&](const Eigen::Vector3d&) { return 3.0 * M_PI * mu * d; };
+  const Eigen::Vector3d r = undisturbedRelativeVelocity(w, stokes, l, constant);
+  EXPECT_NEAR((r - w / 0.6).norm() / (w / 0.6).norm(), 0.0, 1e-13);
+
+  StoneKinematics s;
+  s.diameter_m = d;
+  for (double speed : {3e-4, 3e-2, 1.0, 30.0}) {  // Re = rho |w| d / mu = 1 ... 1e5 (rho 1000)
+    LocalFluid f = water(0.0);
+    f.viscosity_Pa_s = mu;
+    const Eigen::Vector3d ws = speed * w.normalized();
+    auto beta = [&](const Eigen::Vector3d& rel) {
+      LocalFluid g = f;
+      g.velocity = rel;  // the stone at rest: the slip is the fluid's velocity
+      return schillerNaumannBeta(g, s);
+    };
+    const Eigen::Vector3d rs = undisturbedRelativeVelocity(ws, f, l, beta);
+    const double R = rs.norm(), K = selfInducedMobility(mu, f.density_kg_m3, l, R);
+    EXPECT_NEAR(R * (1.0 - K * beta(rs)) / speed, 1.0, 1e-12) << "|w| = " << speed;
+    EXPECT_NEAR(rs.normalized().dot(ws.normalized()), 1.0, 1e-15);
+    EXPECT_GT(R, speed);  // the correction always raises the slip
+  }
 }
