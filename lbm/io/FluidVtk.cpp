@@ -9,6 +9,7 @@
 #include <vtkUnsignedCharArray.h>
 
 #include "lbm/grid/Halo.h"
+#include "lbm/rheology/PowerLawViscosity.h"
 
 namespace ballast::lbm {
 
@@ -108,24 +109,32 @@ vtkSmartPointer<vtkImageData> fluidToVtk(const Fluid& fluid, const UnitConverter
   return image;
 }
 
+// From the moments' velocity and the shear rate the last collision settled on (Fluid::velocity,
+// Fluid::shearRate), without colliding again; the slurry's own viscosity at that shear rate, so
+// an eddy viscosity does not count. Planes in parallel; a maximum and counts do not depend on the
+// order.
 FluidStatistics fluidStatistics(const Fluid& fluid) {
-  FluidStatistics c;
   const FluidModel& m = fluid.model();
   const Block& b = fluid.block();
+  const CellFlags& flags = fluid.flags();
+  const PowerLawViscosity law = m.powerLaw ? PowerLawViscosity(m.powerLawK, m.powerLawN, m.nuMin, m.nuMax) : PowerLawViscosity();
+  std::size_t cells = 0, atFloor = 0, atCap = 0;
+  double maxSpeed = 0.0;
+#pragma omp parallel for schedule(static) reduction(+ : cells, atFloor, atCap) reduction(max : maxSpeed)
   for (int z = 0; z < b.size[2]; ++z)
     for (int y = 0; y < b.size[1]; ++y)
       for (int x = 0; x < b.size[0]; ++x) {
         const std::size_t i = b.index(x, y, z);
-        if (fluid.flags()[i] != CellType::Fluid) continue;
-        ++c.fluidCells;
-        const CellState s = fluid.cell(i);
-        c.maxSpeed = std::max(c.maxSpeed, std::sqrt(s.u[0] * s.u[0] + s.u[1] * s.u[1] + s.u[2] * s.u[2]));
+        if (flags[i] != CellType::Fluid) continue;
+        ++cells;
+        const std::array<double, 3> u = fluid.velocity(i);
+        maxSpeed = std::max(maxSpeed, std::sqrt(u[0] * u[0] + u[1] * u[1] + u[2] * u[2]));
         if (!m.powerLaw) continue;
-        const double nuMolecular = m.les ? s.nu - m.smagorinsky * m.smagorinsky * s.gammaDot : s.nu;
-        if (nuMolecular <= m.nuMin * (1.0 + 1e-9)) ++c.atFloor;
-        if (nuMolecular >= m.nuMax * (1.0 - 1e-9)) ++c.atCap;
+        const double nu = law.nu(fluid.shearRate(i));
+        atFloor += nu <= m.nuMin * (1.0 + 1e-9);
+        atCap += nu >= m.nuMax * (1.0 - 1e-9);
       }
-  return c;
+  return {cells, atFloor, atCap, maxSpeed};
 }
 
 }  // namespace ballast::lbm

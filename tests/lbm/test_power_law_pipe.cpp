@@ -35,6 +35,7 @@
 
 #include "lbm/Fluid.h"
 #include "lbm/geometry/Pipe.h"
+#include "lbm/io/FluidVtk.h"
 
 using namespace ballast::lbm;
 
@@ -69,7 +70,7 @@ double analyticVelocity(const ClampedPowerLaw& m, double G, double R, double r) 
 }
 
 struct PipeResult {
-  double l2, umaxLattice, umaxAnalytic;
+  double l2, umaxLattice, umaxAnalytic, maxSpeed;
   int cells, atFloor, atCap;
   double tauMin, tauMax, rho;
   long steps;
@@ -146,8 +147,16 @@ PipeResult runPipe(const ClampedPowerLaw& law, double G, double diameter) {
       res.tauMin = std::min(res.tauMin, s.tau);
       res.tauMax = std::max(res.tauMax, s.tau);
       res.umaxLattice = std::max(res.umaxLattice, s.u[2]);
+      res.maxSpeed = std::max(res.maxSpeed, std::sqrt(s.u[0] * s.u[0] + s.u[1] * s.u[1] + s.u[2] * s.u[2]));
     }
   EXPECT_LT(worstShear, 1e-11);
+  // The run's statistics (lbm/io/FluidVtk.h, series columns cells_at_viscosity_floor/cap and the
+  // largest speed) come from those accessors: the same counts as the re-collided cells above.
+  const FluidStatistics st = fluidStatistics(*fluid);
+  EXPECT_EQ(st.fluidCells, std::size_t(res.cells));
+  EXPECT_EQ(st.atFloor, std::size_t(res.atFloor));
+  EXPECT_EQ(st.atCap, std::size_t(res.atCap));
+  EXPECT_EQ(st.maxSpeed, res.maxSpeed);
   res.umaxAnalytic = analyticVelocity(law, G / rho, R, 0.0);
   res.rho = rho;
   res.l2 = std::sqrt(num / den);
