@@ -52,16 +52,13 @@ double UnresolvedCoupling::forceScale() const {
   return p_.fluidDensity_kg_m3 * std::pow(p_.dx_m, 4) / (p_.dt_s * p_.dt_s);
 }
 
-// The cell states the stones need (their footprints and, with `neighbours`, the cells next to
-// them), once per cell, in parallel: a footprint of ~200 cells shared by many stones would
-// otherwise re-collide each cell once per stone and neighbour. The velocity is the moments' (as
-// the collision's), the shear rate the one the last collision settled on (lbm::Fluid::shearRate). With `neighbours` the cells
-// of every linked face are taken too, and their velocity and density fill the ghosts (the
-// neighbours of a footprint cell at a block face are the next block's cells).
-void UnresolvedCoupling::snapshot(bool neighbours) {
+// The cells the stones need: need_ = 2 in footprints, 1 next to them and, when the ghosts are to
+// be filled, in the face planes of linked faces (the neighbours of a footprint cell at a block
+// face are the next block's cells); needed_ lists the Fluid ones in grid order.
+void UnresolvedCoupling::markNeededCells(bool neighbours) {
   const auto& b = fluid_.block();
   const std::size_t cells = b.cellCount();
-  need_.assign(cells, 0);  // 2: a footprint cell, 1: a neighbour of one or a face cell
+  need_.assign(cells, 0);
   for (std::size_t k = 0; k < spheres_.size(); ++k)
     for (std::size_t c : eps_.footprint(k).cell) need_[c] = 2;
   auto neighbour = [&](std::size_t i) { need_[i] = std::max<char>(need_[i], 1); };
@@ -77,20 +74,30 @@ void UnresolvedCoupling::snapshot(bool neighbours) {
     for (int side = 0; side < 2; ++side)
       if (blocks_->linked(axis, side))  // the face plane sent across `side`: paired with the other side's ghosts
         lbm::forEachGhost(b, axis, 1 - side, [&](std::size_t, std::size_t i) { neighbour(i); });
+  // Listed, so that the threads share the needed cells (a bed at the bottom), not the grid.
+  const auto& flags = fluid_.flags();
+  needed_.clear();
+  for (std::size_t i = 0; i < cells; ++i)
+    if (need_[i] && flags[i] == lbm::CellType::Fluid) needed_.push_back(i);
+}
+
+// The fluid state of the needed cells, once per cell: a footprint of ~200 cells shared by many
+// stones would otherwise be evaluated once per stone and neighbour. The velocity is the moments'
+// (as the collision's), the shear rate the one the last collision settled on
+// (lbm::Fluid::shearRate). With `neighbours`: also the density, the ghosts, and the per-cell table
+// of the sampling.
+void UnresolvedCoupling::snapshot(bool neighbours) {
+  markNeededCells(neighbours);
+  const auto& b = fluid_.block();
+  const std::size_t cells = b.cellCount();
   for (auto& v : velocity_) v.resize(cells);
   rho_.resize(cells);
   gammaDot_.resize(cells);
   nu_.resize(cells);
-  const auto& flags = fluid_.flags();
   // The apparent (rheological) viscosity: the eddy viscosity of an LES closure is a property of
   // the resolved flow, not of the slurry around a stone.
   const auto& m = fluid_.model();
   const lbm::PowerLawViscosity law = m.powerLaw ? lbm::PowerLawViscosity(m.powerLawK, m.powerLawN, m.nuMin, m.nuMax) : lbm::PowerLawViscosity();
-  // The needed cells sit where the stones are (a bed at the bottom): listed first, so that the
-  // threads share them, not the grid.
-  needed_.clear();
-  for (std::size_t i = 0; i < cells; ++i)
-    if (need_[i] && flags[i] == lbm::CellType::Fluid) needed_.push_back(i);
 #pragma omp parallel for schedule(static)
   for (std::size_t n = 0; n < needed_.size(); ++n) {
     const std::size_t i = needed_[n];
@@ -102,7 +109,7 @@ void UnresolvedCoupling::snapshot(bool neighbours) {
     for (std::size_t a = 0; a < 3; ++a) velocity_[a][i] = u[a] / eps_.epsilon()[i];
     if (neighbours) rho_[i] = fluid_.density(i);
   }
-  if (exchange) lbm::exchangeFields(b, *blocks_, {&velocity_[0], &velocity_[1], &velocity_[2], &rho_}, haloBuffers_);
+  if (neighbours && blocks_) lbm::exchangeFields(b, *blocks_, {&velocity_[0], &velocity_[1], &velocity_[2], &rho_}, haloBuffers_);
   if (neighbours) localFluidOfCells();
 }
 

@@ -116,6 +116,7 @@ class UnresolvedCoupling {
   LocalFluid localFluid(const double* sums) const;
   bool known(const lbm::CellFlags& flags, std::size_t neighbour) const;
   Eigen::Vector3d velocity(std::size_t cell) const;
+  void markNeededCells(bool neighbours);
   void snapshot(bool neighbours);
   double dragCoefficient(const LocalFluid& f, const StoneKinematics& s, double kernelRadius_m) const;
   LocalFluid atSlip(const LocalFluid& f, const StoneKinematics& s, const Eigen::Vector3d& relative) const;
