@@ -1,9 +1,14 @@
 // Void fraction of stones larger than cells (coupling/unresolved/mapping/). References:
 // elementary geometry (disk segment and spherical cap areas/volumes, sphere volume) and the
-// bound on how much volume a translated sphere sweeps (pi R^2 delta for a shift delta).
+// bound on how much volume a translated sphere sweeps (pi R^2 delta for a shift delta), and the
+// one-block mapping as the reference of a mapping split into blocks.
 #include <gtest/gtest.h>
 
+#include <barrier>
 #include <cmath>
+#include <cstring>
+#include <memory>
+#include <thread>
 
 #include "coupling/unresolved/mapping/SphereCellOverlap.h"
 #include "coupling/unresolved/mapping/VoidFraction.h"
@@ -133,4 +138,101 @@ TEST(VoidFraction, RefusesBadParameters) {
   const lbm::CellFlags flags = lbm::voxelize(b, box);
   EXPECT_THROW(VoidFraction(b, flags, {0.5, 0.05}), std::invalid_argument);
   EXPECT_THROW(VoidFraction(b, flags, {1.0, 0.0}), std::invalid_argument);
+}
+
+namespace {
+// Two blocks in two threads that meet in one shared sum, as MPI_Allreduce makes them meet: each
+// thread posts its values, both wait, both add the two posts in rank order.
+struct SharedSum {
+  std::barrier<> meet{2};
+  std::vector<double> posted[2];
+};
+
+class TwoThreadBlocks final : public lbm::PlaneExchange {
+ public:
+  TwoThreadBlocks(int rank, std::shared_ptr<SharedSum> s) : rank_(rank), s_(std::move(s)) {}
+  bool linked(int, int) const override { return false; }  // the mapping itself needs no ghosts
+  void exchange(int, const std::vector<double>&, const std::vector<double>&, std::vector<double>&,
+                std::vector<double>&) override {}
+  int rank() const override { return rank_; }
+  int blockCount() const override { return 2; }
+  void sumOverBlocks(std::vector<double>& v) const override {
+    s_->posted[rank_] = v;
+    s_->meet.arrive_and_wait();
+    for (std::size_t i = 0; i < v.size(); ++i) v[i] = s_->posted[0][i] + s_->posted[1][i];
+    s_->meet.arrive_and_wait();  // nobody posts again before both have read
+  }
+
+ private:
+  int rank_;
+  std::shared_ptr<SharedSum> s_;
+};
+}  // namespace
+
+// A pipe split along its axis into two blocks (planes 0-14 and 15-29), stones across the face and
+// inside either block, the smoothing kernel of the default scenes (3 R). Reference: the same
+// mapping on one block. The weights are normalised by totals over both blocks
+// (mapping/FootprintSums.h), so every weight and every cell's eps must be equal bit for bit, and
+// the footprints of the two blocks together must be the one-block footprint, cell for cell.
+// Negative control (run once): with each block's total summed before the exchange, the weights of
+// the straddling stones differ in the last bits (stone 2: 7.3460649859412531e-07 against ...573e-07).
+TEST(VoidFraction, SplitAlongTheAxisMatchesOneBlockBitForBit) {
+  const int n = 22, nz = 30;
+  lbm::Pipe pipe(n, nz, 10.0, false);
+  const lbm::Block whole({n, n, nz});
+  const lbm::Block part[2] = {lbm::Block({n, n, 15}, {0, 0, 0}), lbm::Block({n, n, 15}, {0, 0, 15})};
+  std::vector<LatticeSphere> s;
+  const double z[] = {14.6, 15.2, 15.0, 4.0, 25.0, 13.1};
+  for (int k = 0; k < 6; ++k) {
+    LatticeSphere l;
+    l.radius = 0.5 + 0.4 * k;
+    l.centre = Eigen::Vector3d(11.0 + 1.3 * (k - 3), 10.7 + 0.5 * k, z[k]);
+    s.push_back(l);
+  }
+  const VoidFractionParams p{3.0, 0.05};
+  const lbm::CellFlags wholeFlags = lbm::voxelize(whole, pipe);
+  VoidFraction one(whole, wholeFlags, p);
+  one.map(s);
+
+  auto shared = std::make_shared<SharedSum>();
+  std::vector<lbm::CellFlags> flags{lbm::voxelize(part[0], pipe), lbm::voxelize(part[1], pipe)};
+  std::vector<std::unique_ptr<TwoThreadBlocks>> blocks;
+  std::vector<std::unique_ptr<VoidFraction>> split;
+  for (int r = 0; r < 2; ++r) {
+    blocks.push_back(std::make_unique<TwoThreadBlocks>(r, shared));
+    split.push_back(std::make_unique<VoidFraction>(part[r], flags[std::size_t(r)], p, blocks.back().get()));
+  }
+  std::thread other([&] { split[1]->map(s); });
+  split[0]->map(s);
+  other.join();
+
+  auto global = [](const lbm::Block& b, std::size_t i) {
+    const auto c = b.coords(i);
+    return std::array<int, 3>{c[0] + b.origin[0], c[1] + b.origin[1], c[2] + b.origin[2]};
+  };
+  int straddling = 0;
+  for (std::size_t k = 0; k < s.size(); ++k) {
+    const Footprint& f = one.footprint(k);
+    std::size_t m = 0;
+    for (int r = 0; r < 2; ++r) {
+      const Footprint& g = split[std::size_t(r)]->footprint(k);
+      straddling += r == 1 && !g.cell.empty() && m > 0;
+      for (std::size_t j = 0; j < g.cell.size(); ++j, ++m) {
+        ASSERT_LT(m, f.cell.size()) << "stone " << k;
+        EXPECT_EQ(global(part[r], g.cell[j]), global(whole, f.cell[m])) << "stone " << k;
+        EXPECT_EQ(std::memcmp(&g.weight[j], &f.weight[m], sizeof(double)), 0)
+            << "stone " << k << ": weight " << g.weight[j] << " against " << f.weight[m];
+      }
+    }
+    EXPECT_EQ(m, f.cell.size()) << "stone " << k;
+  }
+  EXPECT_GE(straddling, 3);  // the test covers footprints cut by the face
+  for (int r = 0; r < 2; ++r)
+    for (int zz = 0; zz < 15; ++zz)
+      for (int y = 0; y < n; ++y)
+        for (int x = 0; x < n; ++x) {
+          const double a = split[std::size_t(r)]->epsilon()[part[r].index(x, y, zz)];
+          const double b = one.epsilon()[whole.index(x, y, zz + part[r].origin[2])];
+          ASSERT_EQ(std::memcmp(&a, &b, sizeof(double)), 0) << "cell " << x << ", " << y << ", " << zz + part[r].origin[2];
+        }
 }
