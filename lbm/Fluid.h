@@ -19,6 +19,7 @@
 #include "lbm/grid/Block.h"
 #include "lbm/grid/CellFlags.h"
 #include "lbm/grid/PlaneExchange.h"
+#include "lbm/rheology/PowerLawViscosity.h"
 #include "lbm/turbulence/KEpsilonTransport.h"
 
 namespace ballast::lbm {
@@ -56,6 +57,12 @@ struct FluidModel {
 
   std::string describe() const;  // e.g. "D3Q19 trt double, power-law + Smagorinsky, Guo forcing"
 };
+
+// The model's power law with its floor and cap (a default law when the fluid is Newtonian). Built
+// once per use, not per cell: the law precomputes its branch ends with pow.
+inline PowerLawViscosity powerLawOf(const FluidModel& m) {
+  return m.powerLaw ? PowerLawViscosity(m.powerLawK, m.powerLawN, m.nuMin, m.nuMax) : PowerLawViscosity();
+}
 
 // Macroscopic state of one cell as the last step's collision saw it.
 struct CellState {

@@ -42,7 +42,7 @@ std::unique_ptr<Fluid> withTurbulence(const FluidModel& m, const Geometry& g, co
 template <class L, class T, class Collision>
 std::unique_ptr<Fluid> withRheology(const FluidModel& m, const Geometry& g, const Block& b, const HaloPtr& h, Collision c) {
   if (m.powerLaw)
-    return withTurbulence<L, T>(m, g, b, h, c, PowerLawViscosity{m.powerLawK, m.powerLawN, m.nuMin, m.nuMax});
+    return withTurbulence<L, T>(m, g, b, h, c, powerLawOf(m));
   return withTurbulence<L, T>(m, g, b, h, c, NewtonianViscosity{m.nu});
 }
 

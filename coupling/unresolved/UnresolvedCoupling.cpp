@@ -97,7 +97,7 @@ void UnresolvedCoupling::snapshot(bool neighbours) {
   // The apparent (rheological) viscosity: the eddy viscosity of an LES closure is a property of
   // the resolved flow, not of the slurry around a stone.
   const auto& m = fluid_.model();
-  const lbm::PowerLawViscosity law = m.powerLaw ? lbm::PowerLawViscosity(m.powerLawK, m.powerLawN, m.nuMin, m.nuMax) : lbm::PowerLawViscosity();
+  const lbm::PowerLawViscosity law = lbm::powerLawOf(m);
 #pragma omp parallel for schedule(static)
   for (std::size_t n = 0; n < needed_.size(); ++n) {
     const std::size_t i = needed_[n];

@@ -9,7 +9,6 @@
 #include <vtkUnsignedCharArray.h>
 
 #include "lbm/grid/Halo.h"
-#include "lbm/rheology/PowerLawViscosity.h"
 
 namespace ballast::lbm {
 
@@ -117,7 +116,7 @@ FluidStatistics fluidStatistics(const Fluid& fluid) {
   const FluidModel& m = fluid.model();
   const Block& b = fluid.block();
   const CellFlags& flags = fluid.flags();
-  const PowerLawViscosity law = m.powerLaw ? PowerLawViscosity(m.powerLawK, m.powerLawN, m.nuMin, m.nuMax) : PowerLawViscosity();
+  const PowerLawViscosity law = powerLawOf(m);
   std::size_t cells = 0, atFloor = 0, atCap = 0;
   double maxSpeed = 0.0;
 #pragma omp parallel for schedule(static) reduction(+ : cells, atFloor, atCap) reduction(max : maxSpeed)

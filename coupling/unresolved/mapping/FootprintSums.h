@@ -6,8 +6,9 @@
 // plane it holds, in the footprint's order, into that plane's own slot; the slots are summed over
 // the blocks (each slot has one contributing block, and x + 0 is exact); then every block adds
 // the planes in order. A single block runs the same arithmetic, so the results are equal.
-// The planes are those of the footprint's global bounding box (Footprint::firstPlane, the same on
-// every block): a split along the pipe axis (z) only. Across the pipe a plane is shared.
+// The planes are those of the footprint's global bounding box along z (Footprint::planeEnd, the
+// same count on every block): a split along the pipe axis only. Across the pipe a plane is shared
+// by blocks, and its sum is then exact only to round-off.
 #include <cstddef>
 #include <vector>
 

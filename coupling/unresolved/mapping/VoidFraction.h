@@ -36,7 +36,6 @@ struct VoidFractionParams {
   double remapShift = 0.01;
 };
 
-
 class VoidFraction {
  public:
   // blocks: the fluid's halo when the pipe is split into blocks along its axis (null: one block).

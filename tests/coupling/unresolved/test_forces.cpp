@@ -120,7 +120,7 @@ TEST(Lift, SaffmanMagnitudeInSimpleShear) {
 // - Stokes limit (rho = 0, so K = 1 / (5 pi mu l), and beta = 3 pi mu d constant): the closed form
 //   |r| = |w| / (1 - 3 d / (5 l)). With l = 1.5 d that is |w| / 0.6; 1e-13 relative is the solver's
 //   1e-14 bracket and round-off.
-// - Schiller-Naumann at Re 1-1e4 with the advective blend: the residual of the equation must
+// - Schiller-Naumann at Re 1-1e5 with the advective blend: the residual of the equation must
 //   vanish to 1e-12 of |w| (the drag law is smooth, so a 1e-14 bracket gives that).
 TEST(SelfInducedVelocity, SolvesItsEquationStokesClosedFormAndSchillerNaumann) {
   const double mu = 0.01, d = 0.03, l = 1.5 * d;
