@@ -16,7 +16,8 @@
 // them). The streaming only copies, so after every even number of steps the two states must be
 // equal bit for bit; the run checks that and fails otherwise.
 // MLUPS are best of --reps repetitions; the roofline is the ordinary-store copy bandwidth
-// measured in the same run (24 B per element with the write-allocate, as bench_lbm counts it).
+// measured in the same run (Bandwidth.h, shared with bench_lbm: 24 B per element with the
+// write-allocate).
 //
 // Usage: aa_pattern [--size N] [--steps S] [--reps R] [--threads 1,2]
 #include <omp.h>
@@ -31,6 +32,7 @@
 #include <string>
 #include <vector>
 
+#include "Bandwidth.h"
 #include "lbm/collision/TRT.h"
 #include "lbm/grid/Halo.h"
 #include "lbm/grid/PlaneExchange.h"
@@ -200,23 +202,6 @@ long differingCells(const Block& b, TwoLattice& tl, AAPattern& aa) {
   return n;
 }
 
-// Ordinary-store copy bandwidth, bytes as they cross the bus (read, write-allocate, write).
-double copyBandwidth(int reps) {
-  const std::size_t n = std::size_t(32) << 20;  // 256 MiB per array
-  std::vector<double> a(n), c(n);
-#pragma omp parallel for schedule(static)
-  for (std::size_t i = 0; i < n; ++i) a[i] = double(i), c[i] = 0.0;
-  double best = 1e30;
-  for (int r = 0; r < reps; ++r) {
-    const auto t0 = Clock::now();
-#pragma omp parallel for schedule(static)
-    for (std::size_t i = 0; i < n; ++i) c[i] = a[i];
-    best = std::min(best, std::chrono::duration<double>(Clock::now() - t0).count());
-  }
-  if (c[n / 2] != a[n / 2]) std::abort();
-  return 24.0 * double(n) / best;
-}
-
 template <class Step>
 double bestMlups(long cells, int steps, int reps, Step&& step) {
   double best = 1e30;
@@ -267,7 +252,7 @@ int main(int argc, char** argv) {
   int failures = 0;
   for (int t : threads) {
     omp_set_num_threads(t);
-    const double bw = copyBandwidth(reps + 2);
+    const double bw = ballast::bench::measureBandwidth(t, std::size_t(256) << 20, reps + 2).roofline() * 1e9;
     TwoLattice tl(b, kernel);
     AAPattern aa(b, kernel);
     initialize(b, tl.source());
