@@ -141,6 +141,13 @@ class Fluid {
   // per-cell state (cell(index).gammaDot to the Newton tolerance, without solving again), else
   // cell(index).gammaDot.
   virtual double shearRate(std::size_t index) const = 0;
+  // The lattice viscosity (apparent + eddy) the last collision of the cell relaxed with, cell(i).nu
+  // without the re-collision where the kernel's state gives it: a power law from its shear rate
+  // (to the Newton tolerance), a Newtonian fluid without a shear-dependent closure from the model
+  // or the cell's nu_t (exactly). Only Newtonian + Smagorinsky re-collides, and then needs a step
+  // that observeNextStep() asked for: viscosityNeedsObservation() says so.
+  virtual double viscosity(std::size_t index) const = 0;
+  virtual bool viscosityNeedsObservation() const = 0;
   // The k-epsilon fields and statistics when model().rans is on, else null.
   virtual const KEpsilonTransport* rans() const = 0;
   // Mass per step crossing the face between the interior planes z and z + 1 (local indices, both in

@@ -24,6 +24,8 @@ class FluidImpl final : public Fluid {
   using Kernel = StreamCollide<L, T, Collision, Relaxation, Forcing>;
   static constexpr bool volumeAveraged = std::is_same_v<Forcing, VolumeAveragedForce>;
   static constexpr bool withRans = Relaxation::TurbulenceModel::observesFlow;
+  // Newtonian + Smagorinsky: the eddy viscosity follows the shear rate, which is not kept per cell.
+  static constexpr bool viscosityNeedsInput = !Relaxation::needsState && Relaxation::TurbulenceModel::shearDependent;
 
   FluidImpl(const FluidModel& m, const Geometry& g, const Block& b, std::shared_ptr<PlaneExchange> halo, Kernel kernel)
       : model_(m), block_(b), halo_(halo ? std::move(halo) : std::make_shared<PeriodicSelf>(g.periodic())),
@@ -156,6 +158,12 @@ class FluidImpl final : public Fluid {
     if constexpr (Relaxation::needsState) return shear_[i];
     else return cell(i).gammaDot;
   }
+  double viscosity(std::size_t i) const override {
+    if constexpr (Relaxation::needsState) return (kernel_.relaxation.tauAt(shear_[i], i) - 0.5) / 3.0;
+    else if constexpr (!viscosityNeedsInput) return (kernel_.relaxation.tauAt(0.0, i) - 0.5) / 3.0;
+    else return cell(i).nu;
+  }
+  bool viscosityNeedsObservation() const override { return viscosityNeedsInput; }
   std::array<double, 3> velocity(std::size_t i) const override {
     double f[L::Q], rho, F[3];
     std::array<double, 3> u;

@@ -23,10 +23,10 @@ std::vector<LatticeSphere> ResolvedCoupling::latticeSpheres() const {
   return coupling::latticeSpheres(world_.particles(), p_.origin_m, p_.dx_m, p_.dt_s);
 }
 
-// The apparent viscosity of a cell after the last fluid step (a re-collision, Fluid::cell), kept
-// until the next fluid step: the sub-steps ask for the same few gap cells again and again.
+// The apparent viscosity of a cell after the last fluid step (Fluid::viscosity), kept until the
+// next fluid step: the sub-steps ask for the same few gap cells again and again.
 double ResolvedCoupling::cellViscosity(std::size_t i) {
-  if (std::isnan(cellNu_[i])) cellNu_[i] = fluid_.cell(i).nu, cellNuSet_.push_back(i);
+  if (std::isnan(cellNu_[i])) cellNu_[i] = fluid_.viscosity(i), cellNuSet_.push_back(i);
   return cellNu_[i];
 }
 
@@ -146,8 +146,9 @@ void ResolvedCoupling::step() {
   }
 
   load_.assign(spheres_.size(), HydroLoad{});
-  // The lubrication reads the gap cells' viscosity (Fluid::cell) during the sub-steps.
-  if (p_.lubrication && !spheres_.empty()) fluid_.observeNextStep();
+  // The lubrication reads the gap cells' viscosity during the sub-steps; only Newtonian + LES
+  // needs the step's input for it (Fluid::viscosityNeedsObservation), else the step runs in place.
+  if (p_.lubrication && !spheres_.empty() && fluid_.viscosityNeedsObservation()) fluid_.observeNextStep();
   fluid_.step();
 
   const auto& P = world_.particles();

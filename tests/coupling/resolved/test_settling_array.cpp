@@ -52,7 +52,10 @@ SettlingResult settle(SphereBoundary scheme) {
   ResolvedParams p;
   p.dx_m = dx, p.dt_s = dt, p.fluidDensity_kg_m3 = rhoF, p.boundary = scheme;
   ResolvedCoupling coupling(*fluid, world, p);
-  for (int step = 0; step < 3000; ++step) coupling.step();
+  for (int step = 0; step < 3000; ++step) {
+    if (step == 2999) fluid->observeNextStep();  // fluidMomentumZ reads the cells after the last step
+    coupling.step();
+  }
 
   // Mean fluid velocity over the box (solid cells count as zero), then the slip.
   const double jz = test::fluidMomentumZ(*fluid);

@@ -71,7 +71,64 @@ FluidModel slurry(FluidModel m) {  // the default scene's lattice slurry, power-
   return m;
 }
 
+// Fluid::viscosity after an in-place step against cell().nu of a fluid that kept the same step's
+// input. Reference: both are (tau - 1/2) / 3 of the same collision: equal bit for bit where tau is
+// given (Newtonian, k-epsilon's nu_t), and for a power law within `rel`, the Newton tolerance of
+// the shear rate (1e-12 relative, lbm/rheology/LocalRelaxation.h) that cell() solves again from.
+// Returns the spread max/min of the viscosities (a power law must not sit on one branch).
+double expectViscosityInPlace(const FluidModel& m, const Geometry& g, const Block& b, int steps, double inlet, double rel) {
+  auto kept = makeFluid(m, g, b), inPlace = makeFluid(m, g, b);
+  init(*kept), init(*inPlace);
+  kept->setInletVelocity({0.0, 0.0, inlet}), inPlace->setInletVelocity({0.0, 0.0, inlet});
+  EXPECT_FALSE(inPlace->viscosityNeedsObservation()) << m.describe();
+  for (int s = 1; s <= steps; ++s) kept->observeNextStep(), kept->step(), inPlace->step();
+  EXPECT_THROW(inPlace->cell(b.index(3, 3, 3)), std::logic_error);  // the step really ran in place
+  double lo = 1e300, hi = 0.0;
+  for (std::size_t i = 0; i < b.cellCount(); ++i) {
+    if (kept->flags()[i] != CellType::Fluid) continue;
+    const double nu = kept->cell(i).nu, v = inPlace->viscosity(i);
+    if (rel == 0.0) EXPECT_TRUE(sameBits(v, nu)) << m.describe() << ", cell " << i << ": " << v << " vs " << nu;
+    else EXPECT_NEAR(v, nu, rel * nu) << m.describe() << ", cell " << i;
+    lo = std::min(lo, v), hi = std::max(hi, v);
+  }
+  return hi / lo;
+}
+
 }  // namespace
+
+TEST(InPlaceStreaming, ViscosityOfAPowerLawWithLesNeedsNoObservedStep) {
+  FluidModel m = slurry(FluidModel{});
+  m.wallScheme = WallScheme::Bouzidi;
+  const double spread = expectViscosityInPlace(m, Pipe(12, 16, 5.3, false), Block({12, 12, 16}), 9, 0.03, 1e-10);
+  EXPECT_GT(spread, 1.5);  // cells on the power-law branch, not all at the cap
+}
+
+TEST(InPlaceStreaming, ViscosityOfNewtonianAndKEpsilonNeedsNoObservedStep) {
+  FluidModel m;
+  m.collision = CollisionKind::TRT, m.nu = 0.05, m.bodyForce = {1e-6, 0.0, 2e-6};
+  EXPECT_EQ(expectViscosityInPlace(m, Box({10, 9, 8}, {true, true, true}), Block({10, 9, 8}), 5, 0.0, 0.0), 1.0);
+  FluidModel k;
+  k.collision = CollisionKind::Regularized, k.nu = 4.3e-6, k.wallScheme = WallScheme::Bouzidi;
+  k.rans.model = RansModel::KEpsilon, k.rans.inletLengthScale = 0.14 * 5.0, k.rans.nuTMax = 0.05;
+  EXPECT_GT(expectViscosityInPlace(k, Pipe(12, 14, 5.0, false), Block({12, 12, 14}), 6, 0.05, 0.0), 1.0);
+}
+
+// Newtonian + Smagorinsky keeps no shear rate per cell: its viscosity re-collides the cell, says
+// so, and is refused after an in-place step like cell().
+TEST(InPlaceStreaming, ViscosityOfNewtonianLesNeedsAnObservedStep) {
+  FluidModel m;
+  m.nu = 0.01, m.les = true;
+  const Block b({6, 6, 6});
+  auto f = makeFluid(m, Box({6, 6, 6}, {true, true, true}), b);
+  init(*f);
+  EXPECT_TRUE(f->viscosityNeedsObservation());
+  f->step();
+  EXPECT_THROW(f->viscosity(b.index(2, 2, 2)), std::logic_error);
+  f->observeNextStep();
+  f->step();
+  EXPECT_DOUBLE_EQ(f->viscosity(b.index(2, 2, 2)), f->cell(b.index(2, 2, 2)).nu);
+  EXPECT_GT(f->viscosity(b.index(2, 2, 2)), m.nu);  // the eddy viscosity of the sheared start
+}
 
 TEST(InPlaceStreaming, PeriodicBoxD3Q19TrtWithBodyForce) {
   FluidModel m;
