@@ -252,19 +252,29 @@ int cli(int argc, char** argv, const Ranks& ranks) {
       if (dragSimple) dragBase.boundary = coupling::SphereBoundary::Simple;
       std::vector<coupling::DragCase> cases;
       std::vector<coupling::DragResult> results;
+      bool unstable = false;  // exit 3 after the table, as for `ballast run`
       for (double n : dragN)
         for (double d : dragD)
           for (double re : dragRe) {
             coupling::DragCase c = dragBase;
             c.re = re, c.n = n, c.cellsPerDiameter = d;
             cases.push_back(c);
-            results.push_back(coupling::runFixedSphereDrag(c));
+            results.push_back(coupling::runFixedSphereDrag(c, [&](long step, double cd) {
+              std::printf("  Re %g n %g D %g, step %ld: Cd of the last batch %.4f\n", re, n, d, step, cd);
+              std::fflush(stdout);
+            }));
             const auto& r = results.back();
-            std::printf("Re %g n %g D %g: Cd %.4f ref %.4f error %+.2f %% (%ld steps%s, %.0f s)\n", re, n, d, r.cd,
-                        r.referenceCd, 100 * r.error, r.steps, r.converged ? "" : ", NOT converged", r.wallSeconds);
+            if (!r.instability.empty()) {
+              std::fprintf(stderr, "ballast: drag Re %g n %g D %g: %s (%.0f s)\n", re, n, d, r.instability.c_str(),
+                           r.wallSeconds);
+              unstable = true;
+            }
+            std::printf("Re %g n %g D %g: Cd %.4f +- %.2f %% ref %.4f error %+.2f %% (%ld steps, %s, %.0f s)\n", re, n, d,
+                        r.cd, 100 * r.uncertainty, r.referenceCd, 100 * r.error, r.steps,
+                        r.converged ? coupling::dragRuleName(r.rule) : "NOT converged", r.wallSeconds);
             coupling::writeDragTable((fs::path(outDir) / "drag.csv").string(), cases, results);  // after each row
           }
-      return 0;
+      return unstable ? 3 : 0;
     }
     if (chk->parsed()) {
       auto reader = coupling::CaseReader::fromFile(casePath, overrides);

@@ -19,7 +19,9 @@ add_dependencies(coupling_tests ballast)
 # The resolved route (coupling/resolved/): its own executable, so the slower sphere tests build
 # and run apart from the scene and output tests.
 ballast_test(resolved_tests LABEL unit LIBS ballast_coupling SOURCES
-  resolved/test_lubrication.cpp)
+  resolved/test_lubrication.cpp
+  resolved/test_drag_convergence.cpp
+  resolved/test_drag_reference.cpp)
 # The sphere-array drag, fixed-sphere drag and coupled settling array take ~30-60 s each: label
 # validation (Release only; the sanitizer pass runs the unit label).
 ballast_test(resolved_validation_tests LABEL validation LIBS ballast_coupling SOURCES

@@ -2,6 +2,7 @@
 
 #include <chrono>
 #include <cmath>
+#include <limits>
 #include <sstream>
 
 #include "coupling/output/AtomicFile.h"
@@ -10,7 +11,21 @@
 
 namespace ballast::coupling {
 
-DragResult runFixedSphereDrag(const DragCase& c) {
+namespace {
+// Empty while the fluid is healthy (the limits of Simulation::checkHealth), else what went wrong.
+std::string instability(const lbm::Fluid& fluid, double force, long step) {
+  std::ostringstream s;
+  if (const auto bad = fluid.findInstability(0.5, 2.0, 0.5))
+    s << "unstable at step " << step << ": " << bad->quantity << " = " << bad->value << " (lattice units; allowed "
+      << (bad->quantity == "density" ? "[0.5, 2]" : "<= 0.5") << ") in cell (" << bad->cell[0] << ", " << bad->cell[1]
+      << ", " << bad->cell[2] << ")";
+  else if (!std::isfinite(force))
+    s << "unstable at step " << step << ": the drag force is " << force;
+  return s.str();
+}
+}  // namespace
+
+DragResult runFixedSphereDrag(const DragCase& c, const std::function<void(long, double)>& onBatch) {
   const auto t0 = std::chrono::steady_clock::now();
   const double D = c.cellsPerDiameter;
   const int W = int(std::lround(c.widthDiameters * D)), Lz = int(std::lround(c.lengthDiameters * D));
@@ -44,28 +59,32 @@ DragResult runFixedSphereDrag(const DragCase& c) {
   MomentumExchange exchange;
   fluid->setBoundaryHook([&](lbm::Fluid& f) { fz = exchange.apply(f, spheres, mapping, c.boundary)[0].force[2]; });
 
-  // Window = one flow-through of the sphere (D / U) or a viscous time D^2/nu, whichever is longer.
+  // Window = one flow-through of the sphere (D / U) or a viscous time D^2/nu, whichever is longer;
+  // the stationary rule's batches are batchDiameters D / U, at most a window.
   const long window = std::max(50L, long(std::max(D / U, 0.25 * D * D / m.nu)));
+  const long batch = std::max(50L, long(c.batchDiameters * D / U));
   const long minSteps = long(c.flowThroughs * Lz / U);
+  const long healthEvery = std::max(1L, long(D / U));  // one pass over the fluid per D / U: ~1 %
+  DragConvergence convergence(window, batch, c.halfBatches, c.tolerance);
+  const double cdPerForce = 2.0 / (U * U * M_PI * D * D / 4.0);  // Cd = 2 F / (rho U^2 A), rho = 1
   DragResult r;
-  double previous = 0.0, sum = 0.0;
   long step = 0;
-  for (; step < c.maxSteps; ++step) {
+  while (step < c.maxSteps) {
     fluid->step();
-    sum += fz;
-    if ((step + 1) % window != 0) continue;
-    const double mean = sum / double(window);
-    sum = 0.0;
-    if (step + 1 >= minSteps && std::abs(mean - previous) < c.tolerance * std::abs(mean)) {
-      r.converged = true;
-      previous = mean;
-      ++step;
-      break;
+    ++step;
+    const bool done = convergence.add(fz, step >= minSteps);
+    if (step % healthEvery == 0 || !std::isfinite(fz)) {
+      r.instability = instability(*fluid, fz, step);
+      if (!r.instability.empty()) break;
     }
-    previous = mean;
+    if (onBatch && !std::isnan(convergence.closedBatch())) onBatch(step, cdPerForce * convergence.closedBatch());
+    if (done) break;
   }
+  r.converged = convergence.rule() != DragRule::None;
+  r.rule = convergence.rule();
+  r.uncertainty = convergence.uncertainty();
   r.steps = step;
-  r.cd = 2.0 * previous / (U * U * M_PI * D * D / 4.0);  // Cd = 2 F / (rho U^2 A), rho = 1
+  r.cd = r.instability.empty() ? cdPerForce * convergence.mean() : std::numeric_limits<double>::quiet_NaN();
   r.referenceCd = referenceCd(c.re, c.n);
   r.error = r.cd / r.referenceCd - 1.0;
   r.blockage = 1.0 / (c.widthDiameters * c.widthDiameters);
@@ -78,12 +97,14 @@ DragResult runFixedSphereDrag(const DragCase& c) {
 void writeDragTable(const std::string& path, const std::vector<DragCase>& cases, const std::vector<DragResult>& results) {
   std::ostringstream s;
   s.precision(17);  // the unresolved route loads it as a drag law (DragTable): round-trip exact
-  s << "Re,n,cells_per_diameter,Cd,reference_Cd,error,blockage,steps,converged,wall_s\n";
+  s << "Re,n,cells_per_diameter,Cd,reference_Cd,error,blockage,steps,converged,rule,cd_uncertainty,wall_s\n";
   for (std::size_t k = 0; k < cases.size() && k < results.size(); ++k) {
     const auto& c = cases[k];
     const auto& r = results[k];
     s << c.re << ',' << c.n << ',' << c.cellsPerDiameter << ',' << r.cd << ',' << r.referenceCd << ',' << r.error << ','
-      << r.blockage << ',' << r.steps << ',' << (r.converged ? 1 : 0) << ',' << r.wallSeconds << '\n';
+      << r.blockage << ',' << r.steps << ',' << (r.converged ? 1 : 0) << ','
+      << (r.instability.empty() ? dragRuleName(r.rule) : "unstable") << ','
+      << r.uncertainty << ',' << r.wallSeconds << '\n';
   }
   writeTextAtomically(path, s.str());
 }

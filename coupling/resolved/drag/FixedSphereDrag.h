@@ -3,11 +3,14 @@
 // Domain: W x W x L cells, periodic in x and y (a square array of spheres of pitch W, i.e. a
 // blockage (D/W)^2 per cell of the array), velocity inlet at z = 0 with the uniform stream U,
 // pressure outlet at z = L; the sphere centre sits at (W/2, W/2, L/3). The drag is the momentum
-// exchange force averaged over the last averaging window once it has settled.
+// exchange force averaged once it has settled (steady) or become stationary (a shedding wake):
+// coupling/resolved/drag/DragConvergence.h.
 //   Cd = 2 F_z / (rho U^2 pi D^2 / 4),  Re = rho U D / mu (Newtonian), Re_PL = rho U^(2-n) D^n / K.
+#include <functional>
 #include <string>
 #include <vector>
 
+#include "coupling/resolved/drag/DragConvergence.h"
 #include "coupling/resolved/momentum_exchange/MomentumExchange.h"
 #include "lbm/Fluid.h"
 
@@ -26,7 +29,10 @@ struct DragCase {
   lbm::Precision precision = lbm::Precision::Double;  // storage of the populations
   SphereBoundary boundary = SphereBoundary::Bouzidi;
   double flowThroughs = 3.0;      // minimum run length in L / U
-  double tolerance = 2e-3;        // relative change of the window-mean drag that counts as steady
+  double tolerance = 2e-3;        // relative change of the window-mean drag that counts as steady,
+                                  // and the largest relative standard error of a stationary mean
+  double batchDiameters = 10.0;   // batch of the stationary rule in D / U (a shedding period is 5-8)
+  int halfBatches = 4;            // the stationary rule compares two halves of this many batches
   long maxSteps = 200000;
 };
 
@@ -36,12 +42,19 @@ struct DragResult {
   double latticeU = 0.0, latticeNu = 0.0;           // Newtonian nu, or K for power law
   long steps = 0;
   bool converged = false;
+  DragRule rule = DragRule::None;
+  double uncertainty = 0.0;  // relative: DragConvergence::uncertainty()
+  std::string instability;   // where, when and which quantity, if the fluid went unstable (Cd NaN)
   double wallSeconds = 0.0;
 };
 
-DragResult runFixedSphereDrag(const DragCase& c);
+// onBatch, if given, is called with the step and the Cd of each batch as it closes (progress).
+// Every D / U steps, and whenever the force is not finite, the fluid is checked (density in
+// [0.5, 2], |u| <= 0.5); an unstable run stops there with DragResult::instability set.
+DragResult runFixedSphereDrag(const DragCase& c, const std::function<void(long step, double cd)>& onBatch = {});
 
-// Writes "Re,n,cells_per_diameter,Cd,reference_Cd,error,blockage,steps,wall_s" (atomic rename).
+// Writes "Re,n,cells_per_diameter,Cd,reference_Cd,error,blockage,steps,converged,rule,cd_uncertainty,
+// wall_s" (atomic rename); rule is steady, stationary, none or unstable.
 void writeDragTable(const std::string& path, const std::vector<DragCase>& cases, const std::vector<DragResult>& results);
 
 }  // namespace ballast::coupling

@@ -35,3 +35,24 @@ TEST(FixedSphereDrag, Re10At8CellsPerDiameter) {
   EXPECT_GT(r.cd, 0.95 * r.referenceCd);
   EXPECT_LT(r.cd, 1.05 * K * r.referenceCd);
 }
+
+// An unstable calibration run stops with a message instead of stepping NaNs to maxSteps. TRT at
+// Re 300 with 8 cells per diameter relaxes at tau = 1/2 + 3 U D / Re = 0.5064 (U = 0.08, Mach
+// 0.14) and diverges within a few hundred steps (measured 2026-12-18 in the 8 D x 12 D box: step
+// 501; before the check such a run took the 200 000 steps of maxSteps, and Re 300 "never
+// converged"). The regularized operator runs the same case (docs/resolved.md).
+TEST(FixedSphereDrag, UnstableRunStopsWithWhereAndWhen) {
+  DragCase c;
+  c.re = 300.0;
+  c.cellsPerDiameter = 8.0;
+  c.widthDiameters = 4.0;
+  c.lengthDiameters = 6.0;
+  c.maxSteps = 20000;
+  const DragResult r = runFixedSphereDrag(c);
+  std::printf("%s after %ld steps\n", r.instability.c_str(), r.steps);
+  ASSERT_FALSE(r.instability.empty());
+  EXPECT_NE(r.instability.find("unstable at step " + std::to_string(r.steps)), std::string::npos);
+  EXPECT_LT(r.steps, c.maxSteps);
+  EXPECT_TRUE(std::isnan(r.cd));
+  EXPECT_FALSE(r.converged);
+}
