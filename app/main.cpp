@@ -166,6 +166,19 @@ int stopAll(const Ranks& ranks, int code) {
   return code;
 }
 
+// Measured (docs/speed-vs-error.md, Re 300): TRT and BGK drag runs without LES diverged in the inlet
+// plane at tau <= 0.519 (Re 100 at 8 cells, Re 300 at 8 and 16, lattice speeds 0.04-0.08) and ran at
+// tau >= 0.538; the regularized operator ran them all.
+void warnIfDragLatticeDiverges(const coupling::DragCase& c) {
+  const double tau = 0.5 + 3.0 * coupling::dragLattice(c).model.nu;
+  if (c.n != 1.0 || c.les || c.collision == lbm::CollisionKind::Regularized || tau >= 0.53) return;
+  std::fprintf(stderr,
+               "ballast: warning: drag Re %g at %g cells per diameter relaxes at tau = %.4f: below 0.53 the %s "
+               "runs measured so far diverged at the inlet (docs/speed-vs-error.md); --collision regularized "
+               "ran them\n",
+               c.re, c.cellsPerDiameter, tau, c.collision == lbm::CollisionKind::TRT ? "TRT" : "BGK");
+}
+
 int cli(int argc, char** argv, const Ranks& ranks) {
   CLI::App app{"ballast: pick-up velocity of coarse ballast in vertical slurry pipes (LBM + DEM)"};
   app.require_subcommand(1);
@@ -194,6 +207,8 @@ int cli(int argc, char** argv, const Ranks& ranks) {
   drag->add_option("--n", dragN, "power-law indices (1: Newtonian)")->delimiter(',');
   drag->add_option("--width", dragBase.widthDiameters, "periodic box width W / D");
   drag->add_option("--length", dragBase.lengthDiameters, "inlet-outlet length L / D");
+  drag->add_option("--max-velocity", dragBase.maxVelocity, "lattice inlet speed cap U (Mach sqrt(3) U; default 0.08)")
+      ->check(CLI::Range(0.001, 0.2));
   drag->add_flag("--les", dragBase.les, "Smagorinsky closure (Re ~ 1000)");
   drag->add_flag("--simple", dragSimple, "simple bounce-back instead of Bouzidi");
   drag->add_option("--collision", dragBase.collision, "collision operator: bgk, trt (default) or regularized")
@@ -259,6 +274,7 @@ int cli(int argc, char** argv, const Ranks& ranks) {
             coupling::DragCase c = dragBase;
             c.re = re, c.n = n, c.cellsPerDiameter = d;
             cases.push_back(c);
+            warnIfDragLatticeDiverges(c);
             results.push_back(coupling::runFixedSphereDrag(c, [&](long step, double cd) {
               std::printf("  Re %g n %g D %g, step %ld: Cd of the last batch %.4f\n", re, n, d, step, cd);
               std::fflush(stdout);

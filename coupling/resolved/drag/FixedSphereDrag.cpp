@@ -25,28 +25,37 @@ std::string instability(const lbm::Fluid& fluid, double force, long step) {
 }
 }  // namespace
 
-DragResult runFixedSphereDrag(const DragCase& c, const std::function<void(long, double)>& onBatch) {
-  const auto t0 = std::chrono::steady_clock::now();
+DragLattice dragLattice(const DragCase& c) {
   const double D = c.cellsPerDiameter;
-  const int W = int(std::lround(c.widthDiameters * D)), Lz = int(std::lround(c.lengthDiameters * D));
+  DragLattice l;
   // Lattice speed: the preferred viscosity at low Re, capped by the Mach limit at high Re.
-  const double U = std::min(c.maxVelocity, c.re * c.targetNu / D);
-  lbm::FluidModel m;
+  l.U = std::min(c.maxVelocity, c.re * c.targetNu / D);
+  lbm::FluidModel& m = l.model;
   if (c.n == 1.0) {
-    m.nu = U * D / c.re;  // Re = U D / nu
+    m.nu = l.U * D / c.re;  // Re = U D / nu
   } else {
     m.powerLaw = true;
     m.powerLawN = c.n;
-    m.powerLawK = std::pow(U, 2.0 - c.n) * std::pow(D, c.n) / c.re;  // Re_PL = U^(2-n) D^n / K
+    m.powerLawK = std::pow(l.U, 2.0 - c.n) * std::pow(D, c.n) / c.re;  // Re_PL = U^(2-n) D^n / K
     // Floor and cap far outside the shear rates near the sphere (~U/D .. 10 U/D), so the fluid
     // is a pure power law where the drag is made; the cap only acts in the far, unsheared stream.
     m.nuMin = 0.002;
     m.nuMax = 1.0;
-    m.nu = std::clamp(m.powerLawK * std::pow(U / D, c.n - 1.0), m.nuMin, m.nuMax);
+    m.nu = std::clamp(m.powerLawK * std::pow(l.U / D, c.n - 1.0), m.nuMin, m.nuMax);
   }
   m.les = c.les;
   m.collision = c.collision;
   m.precision = c.precision;
+  return l;
+}
+
+DragResult runFixedSphereDrag(const DragCase& c, const std::function<void(long, double)>& onBatch) {
+  const auto t0 = std::chrono::steady_clock::now();
+  const double D = c.cellsPerDiameter;
+  const int W = int(std::lround(c.widthDiameters * D)), Lz = int(std::lround(c.lengthDiameters * D));
+  const DragLattice lattice = dragLattice(c);
+  const double U = lattice.U;
+  const lbm::FluidModel& m = lattice.model;
   lbm::Box box({W, W, Lz}, {true, true, false}, true);
   auto fluid = lbm::makeFluid(m, box, lbm::Block({W, W, Lz}));
   fluid->setInletVelocity({0.0, 0.0, U});

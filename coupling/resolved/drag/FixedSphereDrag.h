@@ -48,6 +48,14 @@ struct DragResult {
   double wallSeconds = 0.0;
 };
 
+// The lattice of a case: the inlet speed U (lattice units) and the fluid (nu, or K with floor and
+// cap), as runFixedSphereDrag uses them.
+struct DragLattice {
+  double U = 0.0;
+  lbm::FluidModel model;
+};
+DragLattice dragLattice(const DragCase& c);
+
 // onBatch, if given, is called with the step and the Cd of each batch as it closes (progress).
 // Every D / U steps, and whenever the force is not finite, the fluid is checked (density in
 // [0.5, 2], |u| <= 0.5); an unstable run stops there with DragResult::instability set.
