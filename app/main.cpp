@@ -201,12 +201,16 @@ int cli(int argc, char** argv, const Ranks& ranks) {
   std::vector<double> dragRe{1, 10, 100}, dragD{8, 16}, dragN{1};
   coupling::DragCase dragBase;
   bool dragSimple = false;
+  long dragVtkEvery = 0;
   auto* drag = app.add_subcommand("drag", "fixed-sphere drag table (resolved route) -> OUT/drag.csv");
   drag->add_option("--re", dragRe, "particle Reynolds numbers (Re_PL for n < 1)")->delimiter(',');
   drag->add_option("--cells-per-diameter", dragD, "resolutions")->delimiter(',');
   drag->add_option("--n", dragN, "power-law indices (1: Newtonian)")->delimiter(',');
   drag->add_option("--width", dragBase.widthDiameters, "periodic box width W / D");
   drag->add_option("--length", dragBase.lengthDiameters, "inlet-outlet length L / D");
+  drag->add_option("--vtk-every", dragVtkEvery, "write the flow every N steps (OUT/re<Re>_n<n>_d<D>/series.pvd; units D, U)")
+      ->check(CLI::NonNegativeNumber);
+  drag->add_option("--max-steps", dragBase.maxSteps, "stop a case after N steps (default 200000)")->check(CLI::PositiveNumber);
   drag->add_option("--max-velocity", dragBase.maxVelocity, "lattice inlet speed cap U (Mach sqrt(3) U; default 0.08)")
       ->check(CLI::Range(0.001, 0.2));
   drag->add_flag("--les", dragBase.les, "Smagorinsky closure (Re ~ 1000)");
@@ -275,10 +279,16 @@ int cli(int argc, char** argv, const Ranks& ranks) {
             c.re = re, c.n = n, c.cellsPerDiameter = d;
             cases.push_back(c);
             warnIfDragLatticeDiverges(c);
-            results.push_back(coupling::runFixedSphereDrag(c, [&](long step, double cd) {
-              std::printf("  Re %g n %g D %g, step %ld: Cd of the last batch %.4f\n", re, n, d, step, cd);
-              std::fflush(stdout);
-            }));
+            char folder[96];
+            std::snprintf(folder, sizeof folder, "re%g_n%g_d%g", re, n, d);
+            const coupling::DragOutput output{(fs::path(outDir) / folder).string(), dragVtkEvery};
+            results.push_back(coupling::runFixedSphereDrag(
+                c,
+                [&](long step, double cd) {
+                  std::printf("  Re %g n %g D %g, step %ld: Cd of the last batch %.4f\n", re, n, d, step, cd);
+                  std::fflush(stdout);
+                },
+                output));
             const auto& r = results.back();
             if (!r.instability.empty()) {
               std::fprintf(stderr, "ballast: drag Re %g n %g D %g: %s (%.0f s)\n", re, n, d, r.instability.c_str(),

@@ -101,6 +101,13 @@ if(PVPYTHON)
       sh -c "rm -rf pv_stones && $<TARGET_FILE:ballast> run ${PROJECT_SOURCE_DIR}/tests/coupling/run/tiny_stone_pipe.toml --out pv_stones -q && ${PVPYTHON} ${PROJECT_SOURCE_DIR}/tests/coupling/output/check_stone_series.py pv_stones"
     WORKING_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR})
   set_tests_properties(paraview_opens_stone_series PROPERTIES LABELS "unit;paraview" TIMEOUT 300)
+  # The flow of a drag calibration run (ballast drag --vtk-every): the sphere's cells, the inlet
+  # stream and the spacing in units of D and U (tests/coupling/output/check_drag_series.py).
+  add_test(NAME paraview_opens_drag_series
+    COMMAND ${CMAKE_COMMAND} -E env OMP_NUM_THREADS=2
+      sh -c "rm -rf pv_drag && $<TARGET_FILE:ballast> drag --re 10 --cells-per-diameter 8 --width 4 --length 6 --vtk-every 300 --out pv_drag && ${PVPYTHON} ${PROJECT_SOURCE_DIR}/tests/coupling/output/check_drag_series.py pv_drag/re10_n1_d8 8"
+    WORKING_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR})
+  set_tests_properties(paraview_opens_drag_series PROPERTIES LABELS "unit;paraview" TIMEOUT 300)
 endif()
 
 # The unresolved route (coupling/unresolved/): void fraction, force models, coupling loop.

@@ -1,13 +1,20 @@
 #include "coupling/resolved/drag/FixedSphereDrag.h"
 
+#include <vtkNew.h>
+#include <vtkXMLImageDataWriter.h>
+
 #include <chrono>
 #include <cmath>
+#include <cstdio>
+#include <filesystem>
 #include <limits>
 #include <sstream>
 
 #include "coupling/output/AtomicFile.h"
+#include "coupling/output/VtkSeries.h"
 #include "coupling/resolved/drag/DragReference.h"
 #include "lbm/geometry/Box.h"
+#include "lbm/io/FluidVtk.h"
 
 namespace ballast::coupling {
 
@@ -49,7 +56,8 @@ DragLattice dragLattice(const DragCase& c) {
   return l;
 }
 
-DragResult runFixedSphereDrag(const DragCase& c, const std::function<void(long, double)>& onBatch) {
+DragResult runFixedSphereDrag(const DragCase& c, const std::function<void(long, double)>& onBatch,
+                              const DragOutput& output) {
   const auto t0 = std::chrono::steady_clock::now();
   const double D = c.cellsPerDiameter;
   const int W = int(std::lround(c.widthDiameters * D)), Lz = int(std::lround(c.lengthDiameters * D));
@@ -78,9 +86,22 @@ DragResult runFixedSphereDrag(const DragCase& c, const std::function<void(long, 
   const double cdPerForce = 2.0 / (U * U * M_PI * D * D / 4.0);  // Cd = 2 F / (rho U^2 A), rho = 1
   DragResult r;
   long step = 0;
+  // Lengths in D, velocities in U: dx = 1 / D, dt = U / D (lattice U).
+  const lbm::UnitConverter flowUnits{1.0 / D, U / D, 1.0};
+  VtkSeries series(std::filesystem::path(output.folder) / "series.pvd");
+  auto framed = [&](long s) { return output.vtkEvery > 0 && s % output.vtkEvery == 0; };
+  if (output.vtkEvery > 0) prepareOutputDirectory(std::filesystem::path(output.folder) / "vtk");
   while (step < c.maxSteps) {
+    if (framed(step + 1)) fluid->observeNextStep();  // the frame reads the cells
     fluid->step();
     ++step;
+    if (framed(step)) {
+      char name[48];
+      std::snprintf(name, sizeof name, "vtk/fluid_%08ld.vti", step);
+      vtkNew<vtkXMLImageDataWriter> writer;
+      writeVtkAtomically(std::filesystem::path(output.folder) / name, *writer, lbm::fluidToVtk(*fluid, flowUnits));
+      series.add(double(step) * flowUnits.dt, 0, name);
+    }
     const bool done = convergence.add(fz, step >= minSteps);
     if (step % healthEvery == 0 || !std::isfinite(fz)) {
       r.instability = instability(*fluid, fz, step);

@@ -56,10 +56,19 @@ struct DragLattice {
 };
 DragLattice dragLattice(const DragCase& c);
 
+// What a run writes besides its result: every `vtkEvery` steps (0: never) the flow as a .vti frame
+// of a .pvd series in `folder`, in units of the sphere's diameter D (lengths), the stream U
+// (velocity) and rho U^2 (pressure), so a run is looked at in ParaView like any scene.
+struct DragOutput {
+  std::string folder;
+  long vtkEvery = 0;
+};
+
 // onBatch, if given, is called with the step and the Cd of each batch as it closes (progress).
 // Every D / U steps, and whenever the force is not finite, the fluid is checked (density in
 // [0.5, 2], |u| <= 0.5); an unstable run stops there with DragResult::instability set.
-DragResult runFixedSphereDrag(const DragCase& c, const std::function<void(long step, double cd)>& onBatch = {});
+DragResult runFixedSphereDrag(const DragCase& c, const std::function<void(long step, double cd)>& onBatch = {},
+                              const DragOutput& output = {});
 
 // Writes "Re,n,cells_per_diameter,Cd,reference_Cd,error,blockage,steps,converged,rule,cd_uncertainty,
 // wall_s" (atomic rename); rule is steady, stationary, none or unstable.
