@@ -37,6 +37,10 @@ class DragConvergence {
     lastBatch_ = std::numeric_limits<double>::quiet_NaN();
     windowSum_ += x, batchSum_ += x;
     ++windowCount_, ++batchCount_;
+    if (rule_ == DragRule::None) {
+      allSum_ += x, ++allCount_;
+      if (countsForStop) afterSum_ += x, ++afterCount_;
+    }
     if (batchCount_ == batch_) lastBatch_ = batchSum_ / double(batch_), closeBatch(countsForStop);
     if (windowCount_ == window_) closeWindow(countsForStop);
     return rule_ != DragRule::None;
@@ -45,11 +49,15 @@ class DragConvergence {
   DragRule rule() const { return rule_; }
   // The mean of the batch the last add() closed, else NaN.
   double closedBatch() const { return lastBatch_; }
-  // The converged mean (or, with no rule met, the last window's mean).
-  double mean() const { return mean_; }
+  // The converged mean; with no rule met, the mean of the samples since the transient (of all of
+  // them while still in it).
+  double mean() const {
+    if (rule_ != DragRule::None) return mean_;
+    return afterCount_ > 0 ? afterSum_ / double(afterCount_) : allSum_ / double(std::max(1L, allCount_));
+  }
   // Relative uncertainty of mean(): the steady rule's window-to-window change, or the batch-means
-  // standard error over |mean|.
-  double uncertainty() const { return uncertainty_; }
+  // standard error over |mean|; NaN with no rule met.
+  double uncertainty() const { return rule_ != DragRule::None ? uncertainty_ : std::numeric_limits<double>::quiet_NaN(); }
 
  private:
   void closeWindow(bool countsForStop) {
@@ -98,8 +106,8 @@ class DragConvergence {
   long window_, batch_;
   int m_;
   double tol_;
-  double windowSum_ = 0.0, batchSum_ = 0.0;
-  long windowCount_ = 0, batchCount_ = 0;
+  double windowSum_ = 0.0, batchSum_ = 0.0, allSum_ = 0.0, afterSum_ = 0.0;
+  long windowCount_ = 0, batchCount_ = 0, allCount_ = 0, afterCount_ = 0;
   double previousWindow_ = 0.0;
   bool hasWindow_ = false;
   std::vector<double> batches_;

@@ -30,6 +30,15 @@ std::string instability(const lbm::Fluid& fluid, double force, long step) {
     s << "unstable at step " << step << ": the drag force is " << force;
   return s.str();
 }
+// The flow after an observed step as a .vti frame of the case's series.
+void writeFlowFrame(const lbm::Fluid& fluid, const lbm::UnitConverter& units, const std::filesystem::path& folder,
+                    long step, VtkSeries& series) {
+  char name[48];
+  std::snprintf(name, sizeof name, "vtk/fluid_%08ld.vti", step);
+  vtkNew<vtkXMLImageDataWriter> writer;
+  writeVtkAtomically(folder / name, *writer, lbm::fluidToVtk(fluid, units));
+  series.add(double(step) * units.dt, 0, name);
+}
 }  // namespace
 
 DragLattice dragLattice(const DragCase& c) {
@@ -95,13 +104,7 @@ DragResult runFixedSphereDrag(const DragCase& c, const std::function<void(long, 
     if (framed(step + 1)) fluid->observeNextStep();  // the frame reads the cells
     fluid->step();
     ++step;
-    if (framed(step)) {
-      char name[48];
-      std::snprintf(name, sizeof name, "vtk/fluid_%08ld.vti", step);
-      vtkNew<vtkXMLImageDataWriter> writer;
-      writeVtkAtomically(std::filesystem::path(output.folder) / name, *writer, lbm::fluidToVtk(*fluid, flowUnits));
-      series.add(double(step) * flowUnits.dt, 0, name);
-    }
+    if (framed(step)) writeFlowFrame(*fluid, flowUnits, output.folder, step, series);
     const bool done = convergence.add(fz, step >= minSteps);
     if (step % healthEvery == 0 || !std::isfinite(fz)) {
       r.instability = instability(*fluid, fz, step);

@@ -72,6 +72,10 @@ TEST(DragConvergence, DriftingWakeIsNotStopped) {
   for (long t = 0; t < 40000; ++t)
     ASSERT_FALSE(c.add(A + slope * double(t) + a * std::sin(2.0 * M_PI * double(t) / P), true)) << "stopped at " << t;
   EXPECT_EQ(c.rule(), DragRule::None);
+  // Not converged: the mean of all 40 000 samples (all after the transient here), A + slope
+  // 39 999 / 2 up to the sine's residue a P / (pi N), and no uncertainty claimed.
+  EXPECT_NEAR(c.mean(), A + slope * 39999.0 / 2.0, a * P / (M_PI * 40000.0));
+  EXPECT_TRUE(std::isnan(c.uncertainty()));
   // Negative control: without the drift the same signal is stationary within these samples.
   DragConvergence flat(5000, 1000, 4, tol);
   bool stopped = false;
