@@ -210,6 +210,8 @@ int cli(int argc, char** argv, const Ranks& ranks) {
   drag->add_option("--length", dragBase.lengthDiameters, "inlet-outlet length L / D");
   drag->add_option("--vtk-every", dragVtkEvery, "write the flow every N steps (OUT/re<Re>_n<n>_d<D>/series.pvd; units D, U)")
       ->check(CLI::NonNegativeNumber);
+  drag->add_option("--offset", dragBase.offsetCells, "sphere centre off the axis along x, in cells (seeds shedding)")
+      ->check(CLI::Range(-0.5, 0.5));
   drag->add_option("--tolerance", dragBase.tolerance, "relative tolerance of both stopping rules (default 2e-3)")
       ->check(CLI::Range(1e-12, 0.5));
   drag->add_option("--max-steps", dragBase.maxSteps, "stop a case after N steps (default 200000)")->check(CLI::PositiveNumber);

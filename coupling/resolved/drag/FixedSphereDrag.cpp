@@ -78,7 +78,7 @@ DragResult runFixedSphereDrag(const DragCase& c, const std::function<void(long, 
   fluid->setInletVelocity({0.0, 0.0, U});
   fluid->initialize([U](std::array<int, 3>, double& rho, std::array<double, 3>& u) { rho = 1.0; u = {0, 0, U}; });
   const std::vector<LatticeSphere> spheres{
-      {Eigen::Vector3d(W / 2.0, W / 2.0, Lz / 3.0), Eigen::Vector3d::Zero(), Eigen::Vector3d::Zero(), D / 2.0}};
+      {Eigen::Vector3d(W / 2.0 + c.offsetCells, W / 2.0, Lz / 3.0), Eigen::Vector3d::Zero(), Eigen::Vector3d::Zero(), D / 2.0}};
   SphereMapping mapping(*fluid);
   mapping.map(*fluid, spheres);
   double fz = 0.0;

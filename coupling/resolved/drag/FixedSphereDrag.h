@@ -2,7 +2,7 @@
 // Drag calibration: one fixed sphere in a uniform stream (the `ballast drag` command).
 // Domain: W x W x L cells, periodic in x and y (a square array of spheres of pitch W, i.e. a
 // blockage (D/W)^2 per cell of the array), velocity inlet at z = 0 with the uniform stream U,
-// pressure outlet at z = L; the sphere centre sits at (W/2, W/2, L/3). The drag is the momentum
+// pressure outlet at z = L; the sphere centre sits at (W/2 + offset, W/2, L/3). The drag is the momentum
 // exchange force averaged once it has settled (steady) or become stationary (a shedding wake):
 // coupling/resolved/drag/DragConvergence.h.
 //   Cd = 2 F_z / (rho U^2 pi D^2 / 4),  Re = rho U D / mu (Newtonian), Re_PL = rho U^(2-n) D^n / K.
@@ -22,6 +22,8 @@ struct DragCase {
   double cellsPerDiameter = 16.0;
   double widthDiameters = 8.0;    // W / D
   double lengthDiameters = 12.0;  // L / D
+  double offsetCells = 0.0;       // the sphere's centre off the box axis along x, in cells: seeds
+                                  // the asymmetry an exactly symmetric box leaves to round-off
   double maxVelocity = 0.08;      // lattice inlet speed cap (Mach 0.14)
   double targetNu = 0.1;          // preferred lattice viscosity (sets U at low Re)
   bool les = false;               // Smagorinsky (needed at Re ~ 1000)
