@@ -301,7 +301,7 @@ int cli(int argc, char** argv, const Ranks& ranks) {
             }
             std::printf("Re %g n %g D %g: Cd %.4f +- %.2f %% ref %.4f error %+.2f %% (%ld steps, %s, %.0f s)\n", re, n, d,
                         r.cd, 100 * r.uncertainty, r.referenceCd, 100 * r.error, r.steps,
-                        r.converged ? coupling::dragRuleName(r.rule) : "NOT converged", r.wallSeconds);
+                        r.converged() ? coupling::dragRuleName(r.rule) : "NOT converged", r.wallSeconds);
             coupling::writeDragTable((fs::path(outDir) / "drag.csv").string(), cases, results);  // after each row
           }
       return unstable ? 3 : 0;

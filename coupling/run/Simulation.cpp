@@ -17,6 +17,7 @@
 #include "coupling/output/Checkpoint.h"
 #include "coupling/output/PieceSummary.h"
 #include "dem/io/ParticleVtk.h"
+#include "lbm/Health.h"
 #include "lbm/io/FluidVtk.h"
 
 namespace ballast::coupling {
@@ -283,9 +284,9 @@ std::optional<std::string> Simulation::stoneInstability(double uMax_m_s) const {
 }
 
 std::optional<std::string> Simulation::checkHealth() {
-  const double uMax = 0.5;  // lattice units: |u| > 0.5 (Mach 0.87) means the run is lost
-  const auto bad = fluid_->findInstability(0.5, 2.0, uMax);
-  const auto stone = bad ? std::nullopt : stoneInstability(uMax * derived_.units.dx / derived_.units.dt);
+  const lbm::HealthLimits limits;
+  const auto bad = lbm::findInstability(*fluid_, limits);
+  const auto stone = bad ? std::nullopt : stoneInstability(limits.uMax * derived_.units.dx / derived_.units.dt);
   if (blocks() > 1) {  // every block stops with the message of the first block that found a problem
     const int none = blocks();
     const int first = int(-maxOverBlocks(-double(bad || stone ? halo_->rank() : none)));
@@ -304,9 +305,7 @@ std::string Simulation::healthMessage(const std::optional<lbm::Instability>& bad
   s << "unstable at step " << fluid_->steps() << " (t = " << time() << " s): ";
   if (bad) {
     const auto& c = bad->cell;
-    s << bad->quantity << " = " << bad->value << " (lattice units; allowed "
-      << (bad->quantity == "density" ? "[0.5, 2]" : "<= 0.5") << ") in cell (" << c[0] << ", " << c[1] << ", " << c[2]
-      << ") at (" << (c[0] + 0.5) * dx << ", " << (c[1] + 0.5) * dx << ", " << (c[2] + 0.5) * dx << ") m";
+    s << lbm::describe(*bad) << " at (" << (c[0] + 0.5) * dx << ", " << (c[1] + 0.5) * dx << ", " << (c[2] + 0.5) * dx << ") m";
   } else {
     s << *stone;
   }

@@ -41,7 +41,7 @@ class DragConvergence {
       allSum_ += x, ++allCount_;
       if (countsForStop) afterSum_ += x, ++afterCount_;
     }
-    if (batchCount_ == batch_) lastBatch_ = batchSum_ / double(batch_), closeBatch(countsForStop);
+    if (batchCount_ == batch_) closeBatch(countsForStop);
     if (windowCount_ == window_) closeWindow(countsForStop);
     return rule_ != DragRule::None;
   }
@@ -73,7 +73,7 @@ class DragConvergence {
   // The batches since the transient, halved into an older and a newer set of k >= m each (the
   // oldest one left out when their number is odd). A drift between the halves drops the older one.
   void closeBatch(bool countsForStop) {
-    const double b = batchSum_ / double(batch_);
+    const double b = lastBatch_ = batchSum_ / double(batch_);
     batchSum_ = 0.0, batchCount_ = 0;
     if (rule_ != DragRule::None || !countsForStop) return;
     batches_.push_back(b);

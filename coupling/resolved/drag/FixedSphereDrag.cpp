@@ -13,19 +13,18 @@
 #include "coupling/output/AtomicFile.h"
 #include "coupling/output/VtkSeries.h"
 #include "coupling/resolved/drag/DragReference.h"
+#include "lbm/Health.h"
 #include "lbm/geometry/Box.h"
 #include "lbm/io/FluidVtk.h"
 
 namespace ballast::coupling {
 
 namespace {
-// Empty while the fluid is healthy (the limits of Simulation::checkHealth), else what went wrong.
+// Empty while the fluid is healthy (lbm/Health.h, as for every run), else what went wrong.
 std::string instability(const lbm::Fluid& fluid, double force, long step) {
   std::ostringstream s;
-  if (const auto bad = fluid.findInstability(0.5, 2.0, 0.5))
-    s << "unstable at step " << step << ": " << bad->quantity << " = " << bad->value << " (lattice units; allowed "
-      << (bad->quantity == "density" ? "[0.5, 2]" : "<= 0.5") << ") in cell (" << bad->cell[0] << ", " << bad->cell[1]
-      << ", " << bad->cell[2] << ")";
+  if (const auto bad = lbm::findInstability(fluid))
+    s << "unstable at step " << step << ": " << lbm::describe(*bad);
   else if (!std::isfinite(force))
     s << "unstable at step " << step << ": the drag force is " << force;
   return s.str();
@@ -113,7 +112,6 @@ DragResult runFixedSphereDrag(const DragCase& c, const std::function<void(long, 
     if (onBatch && !std::isnan(convergence.closedBatch())) onBatch(step, cdPerForce * convergence.closedBatch());
     if (done) break;
   }
-  r.converged = convergence.rule() != DragRule::None;
   r.rule = convergence.rule();
   r.uncertainty = convergence.uncertainty();
   r.steps = step;
@@ -135,7 +133,7 @@ void writeDragTable(const std::string& path, const std::vector<DragCase>& cases,
     const auto& c = cases[k];
     const auto& r = results[k];
     s << c.re << ',' << c.n << ',' << c.cellsPerDiameter << ',' << r.cd << ',' << r.referenceCd << ',' << r.error << ','
-      << r.blockage << ',' << r.steps << ',' << (r.converged ? 1 : 0) << ','
+      << r.blockage << ',' << r.steps << ',' << (r.converged() ? 1 : 0) << ','
       << (r.instability.empty() ? dragRuleName(r.rule) : "unstable") << ','
       << r.uncertainty << ',' << r.wallSeconds << '\n';
   }

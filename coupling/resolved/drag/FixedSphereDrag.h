@@ -43,11 +43,11 @@ struct DragResult {
   double blockage = 0.0;                            // (D / W)^2
   double latticeU = 0.0, latticeNu = 0.0;           // Newtonian nu, or K for power law
   long steps = 0;
-  bool converged = false;
   DragRule rule = DragRule::None;
   double uncertainty = 0.0;  // relative: DragConvergence::uncertainty()
   std::string instability;   // where, when and which quantity, if the fluid went unstable (Cd NaN)
   double wallSeconds = 0.0;
+  bool converged() const { return rule != DragRule::None; }
 };
 
 // The lattice of a case: the inlet speed U (lattice units) and the fluid (nu, or K with floor and

@@ -54,5 +54,5 @@ TEST(FixedSphereDrag, UnstableRunStopsWithWhereAndWhen) {
   EXPECT_NE(r.instability.find("unstable at step " + std::to_string(r.steps)), std::string::npos);
   EXPECT_LT(r.steps, c.maxSteps);
   EXPECT_TRUE(std::isnan(r.cd));
-  EXPECT_FALSE(r.converged);
+  EXPECT_FALSE(r.converged());
 }
