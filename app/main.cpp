@@ -218,6 +218,7 @@ int cli(int argc, char** argv, const Ranks& ranks) {
   drag->add_option("--max-velocity", dragBase.maxVelocity, "lattice inlet speed cap U (Mach sqrt(3) U; default 0.08)")
       ->check(CLI::Range(0.001, 0.2));
   drag->add_flag("--les", dragBase.les, "Smagorinsky closure (Re ~ 1000)");
+  drag->add_flag("--absorbing-outlet", dragBase.absorbingOutlet, "outlet that lets plane pressure waves out instead of reflecting them");
   drag->add_flag("--simple", dragSimple, "simple bounce-back instead of Bouzidi");
   drag->add_option("--collision", dragBase.collision, "collision operator: bgk, trt (default) or regularized")
       ->transform(CLI::CheckedTransformer(std::map<std::string, lbm::CollisionKind>{

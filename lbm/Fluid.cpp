@@ -26,6 +26,7 @@ std::string FluidModel::describe() const {
   if (volumeAveraged) s += ", volume-averaged (void fraction, momentum and mass sources)";
   else if (bodyForce[0] != 0.0 || bodyForce[1] != 0.0 || bodyForce[2] != 0.0) s += ", uniform Guo forcing";
   if (rans.model != RansModel::KEpsilon) s += wallScheme == WallScheme::Bouzidi ? ", Bouzidi curved walls" : ", staircase walls";
+  if (absorbingOutlet) s += ", absorbing outlet";
   return s;
 }
 

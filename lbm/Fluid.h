@@ -50,6 +50,7 @@ struct FluidModel {
   WallScheme wallScheme = WallScheme::Staircase;
   double rhoOutlet = 1.0;
   double rhoInlet = 1.0;
+  bool absorbingOutlet = false;  // the outlet matches the plane mode's impedance (boundary/PressureOutlet.h)
   // Forcing: uniform body force density (lattice units).
   std::array<double, 3> bodyForce{0.0, 0.0, 0.0};
   // The unresolved route's volume-averaged equations (lbm/forcing/GuoForcing.h,

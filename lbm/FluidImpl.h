@@ -98,7 +98,7 @@ class FluidImpl final : public Fluid {
     else
       applyNoSlipWall(block_, flags_, links_.wall, model_.wallScheme, in, wallLost_);
     applyVelocityInlet(links_.inlet, inlet_.data(), model_.rhoInlet, in);
-    applyPressureOutlet(links_.outlet, model_.rhoOutlet, in);
+    applyPressureOutlet(links_.outlet, outletDensity(in), in);
     if (hook_) hook_(*this);
     // In place the layout alternates; a step that keeps its input writes the other lattice.
     const int target = observeNext_ ? 1 - current_ : current_;
@@ -339,6 +339,16 @@ class FluidImpl final : public Fluid {
   std::function<void(Fluid&)> hook_;
   std::int64_t steps_ = 0;
   std::unique_ptr<KEpsilonTransport> rans_;
+
+  // The outlet's density this step: fixed, or absorbing the column's plane mode (the inlet's
+  // mass per step is rho0 (u_in . e_z) A_in, lbm/geometry/Voxelize.cpp).
+  double outletDensity(const View& in) const {
+    if (!model_.absorbingOutlet) return model_.rhoOutlet;
+    std::vector<double> law = outletOutflowLaw(links_.outlet, in);
+    halo_->sumOverBlocks(law);
+    const double fluxIn = model_.rhoInlet * inlet_[2] * links_.inletArea;
+    return absorbingOutletDensity(model_.rhoOutlet, law, fluxIn, links_.outletArea);
+  }
 
   // Mean speed of the fluid cells of all blocks (the k-epsilon initial intensity refers to it).
   double meanSpeed() const {

@@ -176,6 +176,7 @@ Scene readScene(CaseReader& r) {
     s.profile = r.choice("inlet.profile", {"plug", "developed"}, "plug") == "plug" ? lbm::InletProfile::Plug
                                                                                   : lbm::InletProfile::Developed;
     s.outletPressure_Pa = r.number("outlet.pressure_Pa", closed(-1e7, 1e7), 0.0);
+    s.model.absorbingOutlet = r.boolean("outlet.absorbing", false);
   }
   s.stones = readStones(r, s.domain);
   if (s.stones.enabled) {

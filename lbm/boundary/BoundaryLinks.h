@@ -29,6 +29,8 @@ struct BoundaryLinks {
   std::vector<WallLink> wall;
   std::vector<InletLink> inlet;
   std::vector<OutletLink> outlet;
+  double inletArea = 0.0;   // cells^2: the inlet injects rho0 u_mean inletArea per step (all blocks)
+  double outletArea = 0.0;  // cells^2: the fluid cells with an outlet link, of all blocks
 };
 
 }  // namespace ballast::lbm

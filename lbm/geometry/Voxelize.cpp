@@ -45,7 +45,7 @@ template <class L>
 BoundaryLinks findBoundaryLinks(const Block& b, const CellFlags& flags, const Geometry& g, const PlaneExchange& halo) {
   BoundaryLinks links;
   double fluxSum36 = 0.0;  // 36 x the inlet's volume flux per unit mean velocity, cells^2
-  double inletCells = 0.0;
+  double inletCells = 0.0, outletCells = 0.0;
   for (int z = 0; z < b.size[2]; ++z)
     for (int y = 0; y < b.size[1]; ++y)
       for (int x = 0; x < b.size[0]; ++x) {
@@ -73,6 +73,7 @@ BoundaryLinks findBoundaryLinks(const Block& b, const CellFlags& flags, const Ge
               break;
             }
             case CellType::Outlet:
+              if (links.outlet.empty() || links.outlet.back().cell != cell) ++outletCells;  // links come cell by cell
               links.outlet.push_back({cell, dir});
               break;
             case CellType::Fluid:
@@ -87,9 +88,11 @@ BoundaryLinks findBoundaryLinks(const Block& b, const CellFlags& flags, const Ge
   inletCells = halo.sumOverBlocks(inletCells);
   if (inletCells > 0) {
     if (!(fluxSum > 0.0)) throw std::runtime_error("inlet profile has zero mean over the inlet cells");
-    const double norm = (g.inletArea() > 0.0 ? g.inletArea() : inletCells) / fluxSum;
+    links.inletArea = g.inletArea() > 0.0 ? g.inletArea() : inletCells;
+    const double norm = links.inletArea / fluxSum;
     for (auto& l : links.inlet) l.shape *= norm;
   }
+  links.outletArea = halo.sumOverBlocks(outletCells);
   return links;
 }
 

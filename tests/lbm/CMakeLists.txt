@@ -5,6 +5,7 @@ ballast_test(lbm_tests LABEL unit LIBS ballast_lbm SOURCES
   test_power_law_pipe.cpp
   test_mass_conservation.cpp
   test_inlet_flux.cpp
+  boundary/test_pressure_outlet.cpp
   test_tgv1600.cpp
   kernel/test_stream_collide.cpp
   grid/test_in_place_streaming.cpp

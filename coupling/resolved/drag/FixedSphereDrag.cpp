@@ -59,6 +59,7 @@ DragLattice dragLattice(const DragCase& c) {
     m.nu = std::clamp(m.powerLawK * std::pow(l.U / D, c.n - 1.0), m.nuMin, m.nuMax);
   }
   m.les = c.les;
+  m.absorbingOutlet = c.absorbingOutlet;
   m.collision = c.collision;
   m.precision = c.precision;
   return l;

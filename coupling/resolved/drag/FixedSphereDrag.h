@@ -27,6 +27,7 @@ struct DragCase {
   double maxVelocity = 0.08;      // lattice inlet speed cap (Mach 0.14)
   double targetNu = 0.1;          // preferred lattice viscosity (sets U at low Re)
   bool les = false;               // Smagorinsky (needed at Re ~ 1000)
+  bool absorbingOutlet = false;   // the outlet lets plane pressure waves out (lbm/boundary/PressureOutlet.h)
   lbm::CollisionKind collision = lbm::CollisionKind::TRT;
   lbm::Precision precision = lbm::Precision::Double;  // storage of the populations
   SphereBoundary boundary = SphereBoundary::Bouzidi;

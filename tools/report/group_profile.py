@@ -1,0 +1,72 @@
+"""Where a group's stones sit across the pipe, and the fluid they see there, frame by frame (pvpython).
+
+Reads a run's `output.vtk_every_s` frames (fluid_*.vti, stones_*.vtp) and prints per frame, in
+three rings of the pipe (r/R in [0, 1/3), [1/3, 2/3), [2/3, 1]):
+  - the share of the stones still in the pipe that sit in the ring and their mean u_z (m/s);
+  - the fluid's mean interstitial u_z in the ring (m/s) over the planes the stones occupy (the group) and over
+    the planes above them (clear pipe), and the mean void fraction in the group's planes.
+The ratio of a ring's fluid speed to the pipe's mean is what a stone there sees of the inflow: in
+turbulent pipe flow the core runs at ~1.2 times the mean (1/7 power law: U/u_max = 0.817).
+Usage: pvpython tools/report/group_profile.py OUT_RUN PIPE_DIAMETER_M
+"""
+import glob
+import os
+import sys
+
+import numpy as np
+from paraview.vtk.util.numpy_support import vtk_to_numpy
+from vtkmodules.vtkIOXML import vtkXMLImageDataReader, vtkXMLPolyDataReader
+
+folder, diameter = sys.argv[1], float(sys.argv[2])
+radius = 0.5 * diameter
+edges = np.array([0.0, 1.0 / 3.0, 2.0 / 3.0, 1.0 + 1e-9])
+
+
+def read(reader_type, name):
+    reader = reader_type()
+    reader.SetFileName(name)
+    reader.Update()
+    return reader.GetOutput()
+
+
+for fluid_file in sorted(glob.glob(os.path.join(folder, "vtk", "fluid_*.vti"))):
+    stones_file = fluid_file.replace("fluid_", "stones_").replace(".vti", ".vtp")
+    if not os.path.exists(stones_file):
+        continue
+    fluid = read(vtkXMLImageDataReader, fluid_file)
+    nx, ny, nz = fluid.GetDimensions()
+    ox, oy, oz = fluid.GetOrigin()
+    h = fluid.GetSpacing()[0]
+    eps = vtk_to_numpy(fluid.GetPointData().GetArray("void_fraction")).reshape(nz, ny, nx)
+    # the lattice carries the superficial velocity eps u; a stone sees the interstitial u
+    uz = vtk_to_numpy(fluid.GetPointData().GetArray("velocity")).reshape(nz, ny, nx, 3)[..., 2] / np.maximum(eps, 1e-3)
+    cell = vtk_to_numpy(fluid.GetPointData().GetArray("cell_type")).reshape(nz, ny, nx)
+    centre = 0.5 * (nx * h), 0.5 * (ny * h)
+    yy, xx = np.mgrid[0:ny, 0:nx]
+    r_cell = np.hypot(ox + xx * h - centre[0], oy + yy * h - centre[1]) / radius
+    stones = read(vtkXMLPolyDataReader, stones_file)
+    pts = vtk_to_numpy(stones.GetPoints().GetData())
+    v = vtk_to_numpy(stones.GetPointData().GetArray("velocity"))
+    inside = (pts[:, 2] > 0.0) & (pts[:, 2] < oz + nz * h)
+    pts, v = pts[inside], v[inside]
+    if len(pts) == 0:
+        print(f"{os.path.basename(fluid_file)}: no stone in the pipe")
+        continue
+    r_stone = np.hypot(pts[:, 0] - centre[0], pts[:, 1] - centre[1]) / radius
+    z_lo, z_hi = pts[:, 2].min(), pts[:, 2].max()
+    k_lo, k_hi = int((z_lo - oz) / h), int((z_hi - oz) / h) + 1
+    fluid_cells = cell == 0
+    group_planes = slice(max(k_lo, 1), min(k_hi + 1, nz - 1))
+    clear_planes = slice(min(k_hi + 3, nz - 2), nz - 2)
+    mean_group = uz[group_planes][fluid_cells[group_planes]].mean()
+    line = [f"{os.path.basename(fluid_file)}: {len(pts)} stones, z {z_lo:.2f}-{z_hi:.2f} m, group-plane mean u_z {mean_group:.3f}"]
+    for a, b in zip(edges[:-1], edges[1:]):
+        ring = (r_stone >= a) & (r_stone < b)
+        ring_cells = (r_cell >= a) & (r_cell < b)
+        g = uz[group_planes][:, ring_cells & fluid_cells[group_planes.start]]
+        e = eps[group_planes][:, ring_cells & fluid_cells[group_planes.start]]
+        c = uz[clear_planes][:, ring_cells & fluid_cells[group_planes.start]] if clear_planes.start < clear_planes.stop else np.array([np.nan])
+        vz = v[ring, 2].mean() if ring.any() else float("nan")
+        line.append(f"r/R {a:.2f}-{b:.2f}: stones {100 * ring.mean():4.1f} % (u_z {vz:+.3f}), "
+                    f"fluid {g.mean():.3f} (eps {e.mean():.3f}) | clear {np.nanmean(c):.3f}")
+    print("\n    ".join(line))
