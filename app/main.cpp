@@ -125,8 +125,9 @@ int check(const coupling::Scene& s) {
       std::printf("coupling         resolved: %s bounce-back with momentum exchange%s\n",
                   s.coupling.bouzidi ? "Bouzidi" : "simple", s.coupling.lubrication ? ", lubrication below one cell" : "");
     } else {
-      std::printf("coupling         unresolved: drag %s%s, kernel radius %.3g cells (~%.0f cells per stone)\n",
+      std::printf("coupling         unresolved: drag %s%s%s, kernel radius %.3g cells (~%.0f cells per stone)\n",
                   s.coupling.drag.c_str(), s.coupling.selfInducedCorrection ? " + self-induced velocity correction" : "",
+                  s.coupling.turbulentDispersion ? " + turbulent dispersion (k-epsilon random walk)" : "",
                   d.kernelRadiusCells, d.kernelCells);
       // Measured: a 30 kg group of 30 mm stones lifting, 57 ms per step for 801 x 243 kernel cells.
       std::printf("coupling cost    ~%.3g s per fluid step while all stones move (0.3 us per kernel cell on 2 cores)\n",

@@ -152,6 +152,7 @@ CouplingSettings readCoupling(CaseReader& r) {
   c.convection = r.boolean("coupling.pressure_gradient_convection", true);
   c.saffman = r.boolean("coupling.saffman", true);
   c.magnus = r.boolean("coupling.magnus", true);
+  c.turbulentDispersion = r.boolean("coupling.turbulent_dispersion", false);
   c.particleShearRate = r.choice("coupling.drag_viscosity", {"stone_shear", "cell"}, "stone_shear") == "stone_shear";
   c.kernelRadiusFactor = r.number("coupling.kernel_radius_factor", closed(1.0, 4.0), 3.0);
   c.voidFractionMin = r.number("coupling.void_fraction_min", closed(1e-3, 0.9), 0.05);
@@ -185,6 +186,9 @@ Scene readScene(CaseReader& r) {
       throw CaseError(r.source() + ": stones.shape_factor = " + std::to_string(s.stones.shapeFactor) +
                       " acts only through coupling.drag = \"ganser\" (unresolved route; resolved stones are spheres): "
                       "set that drag law or leave the shape factor at 1");
+    if (s.coupling.turbulentDispersion && (s.coupling.resolved || s.rans.model == lbm::RansModel::None))
+      throw CaseError(r.source() + ": coupling.turbulent_dispersion = true needs the unresolved route with rans.model = "
+                      "\"k_epsilon\" or \"lam_bremhorst\" (its k and epsilon set the fluctuation): set one or switch it off");
     if (s.coupling.drag == "table") {  // readable, and holding rows for this fluid: checked now
       try {
         DragTable::load(s.coupling.dragTablePath, s.fluid.powerLaw ? s.fluid.n : 1.0);

@@ -63,6 +63,7 @@ struct CouplingSettings {
   bool convection = true;                 // coupling.pressure_gradient_convection
   bool saffman = true;                    // coupling.saffman
   bool magnus = true;                     // coupling.magnus
+  bool turbulentDispersion = false;       // coupling.turbulent_dispersion (needs rans.model)
   bool particleShearRate = true;          // coupling.drag_viscosity = "stone_shear" | "cell"
   double kernelRadiusFactor = 3.0;        // coupling.kernel_radius_factor (x stone radius)
   double voidFractionMin = 0.05;          // coupling.void_fraction_min

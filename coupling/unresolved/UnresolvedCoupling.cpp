@@ -7,6 +7,7 @@
 
 #include "coupling/unresolved/forces/Lift.h"
 #include "coupling/unresolved/forces/SelfInducedVelocity.h"
+#include "coupling/unresolved/forces/TurbulentDispersion.h"
 #include "lbm/rheology/PowerLawViscosity.h"
 
 namespace ballast::coupling {
@@ -22,6 +23,9 @@ UnresolvedCoupling::UnresolvedCoupling(lbm::Fluid& fluid, dem::World& world, Unr
   if (!fluid_.model().volumeAveraged)
     throw std::invalid_argument("unresolved coupling: the fluid model must be volume-averaged");
   if (p_.dx_m <= 0.0 || p_.dt_s <= 0.0) throw std::invalid_argument("unresolved coupling: dx and dt must be > 0");
+  if (p_.forces.turbulentDispersion && !fluid_.rans())
+    throw std::invalid_argument("unresolved coupling: turbulent dispersion needs the fluid's k-epsilon");
+  if (p_.forces.turbulentDispersion) sampled_ = 14;
   subcycles_ = p_.subcycles > 0 ? p_.subcycles : int(std::ceil(p_.dt_s / world_.stableTimeStep()));
   if (p_.dt_s / subcycles_ > world_.stableTimeStep())
     throw std::invalid_argument("unresolved coupling: dt_fluid / subcycles = " + std::to_string(p_.dt_s / subcycles_) +
@@ -46,6 +50,7 @@ void UnresolvedCoupling::initializeFluidAtRest() {
   fluid_.initialize([](std::array<int, 3>, double& rho, std::array<double, 3>& u) { rho = 1.0, u = {0.0, 0.0, 0.0}; });
   mapVoidFraction(true);
   pending_.assign(world_.particles().size(), Eigen::Vector3d::Zero());
+  seen_.assign(world_.particles().size(), Eigen::Vector3d::Zero());
 }
 
 double UnresolvedCoupling::forceScale() const {
@@ -119,9 +124,9 @@ void UnresolvedCoupling::localFluidOfCells() {
   footprintCells_.clear();
   for (std::size_t i : needed_)
     if (need_[i] == 2) slot_[i] = std::uint32_t(footprintCells_.size()), footprintCells_.push_back(i);
-  cellFluid_.resize(footprintCells_.size() * kSampled);
+  cellFluid_.resize(footprintCells_.size() * sampled_);
 #pragma omp parallel for schedule(static)
-  for (std::size_t n = 0; n < footprintCells_.size(); ++n) fluidAt(footprintCells_[n], &cellFluid_[n * kSampled]);
+  for (std::size_t n = 0; n < footprintCells_.size(); ++n) fluidAt(footprintCells_[n], &cellFluid_[n * sampled_]);
 }
 
 // Whether a neighbour's snapshot holds the fluid there: a Fluid cell, or a ghost the exchange filled.
@@ -134,8 +139,8 @@ Eigen::Vector3d UnresolvedCoupling::velocity(std::size_t i) const {
   return {velocity_[0][i], velocity_[1][i], velocity_[2][i]};
 }
 
-// The fluid of cell i as a stone samples it (kSampled values): velocity, vorticity, convective
-// acceleration (3 each), viscosity, shear rate and eps. Derivatives are central differences of
+// The fluid of cell i as a stone samples it (sampled_ values): velocity, vorticity, convective
+// acceleration (3 each), viscosity, shear rate and eps, with turbulent dispersion k and epsilon. Derivatives are central differences of
 // the cell values; across a Wall neighbour the velocity is the wall's (zero), every other
 // neighbour whose fluid is not known repeats the cell's own value.
 void UnresolvedCoupling::fluidAt(std::size_t i, double* out) const {
@@ -160,6 +165,7 @@ void UnresolvedCoupling::fluidAt(std::size_t i, double* out) const {
   out[9] = nu_[i];
   out[10] = gammaDot_[i];
   out[11] = eps_.epsilon()[i];
+  if (sampled_ > 12) out[12] = fluid_.rans()->k()[i], out[13] = fluid_.rans()->epsilon()[i];
 }
 
 // The footprint's weighted sums of fluidAt, in SI units.
@@ -174,6 +180,7 @@ LocalFluid UnresolvedCoupling::localFluid(const double* s) const {
   out.viscosity_Pa_s = p_.fluidDensity_kg_m3 * s[9] * nu0;
   out.shearRate_1_s = s[10] / p_.dt_s;
   out.eps = s[11];
+  if (sampled_ > 12) out.k_m2_s2 = s[12] * u0 * u0, out.dissipation_m2_s3 = s[13] * u0 * u0 / p_.dt_s;
   return out;
 }
 
@@ -181,15 +188,15 @@ void UnresolvedCoupling::sampleFluid() {
   snapshot(true);
   all_.resize(spheres_.size());
   for (std::size_t k = 0; k < all_.size(); ++k) all_[k] = k;
-  sums_.sum(all_, int(kSampled), [&](std::size_t k) -> const Footprint& { return eps_.footprint(k); },
+  sums_.sum(all_, int(sampled_), [&](std::size_t k) -> const Footprint& { return eps_.footprint(k); },
             [&](std::size_t k, std::size_t n, double* acc) {
               const Footprint& f = eps_.footprint(k);
-              const double* v = &cellFluid_[slot_[f.cell[n]] * kSampled];
-              for (std::size_t a = 0; a < kSampled; ++a) acc[a] += f.weight[n] * v[a];
+              const double* v = &cellFluid_[slot_[f.cell[n]] * sampled_];
+              for (std::size_t a = 0; a < sampled_; ++a) acc[a] += f.weight[n] * v[a];
             },
             summed_);
   local_.resize(spheres_.size());
-  for (std::size_t k = 0; k < spheres_.size(); ++k) local_[k] = localFluid(&summed_[k * kSampled]);
+  for (std::size_t k = 0; k < spheres_.size(); ++k) local_[k] = localFluid(&summed_[k * sampled_]);
 }
 
 // The fluid state a drag law sees at relative velocity r: for a power-law slurry the viscosity
@@ -232,6 +239,14 @@ Eigen::Vector3d UnresolvedCoupling::lifts(const LocalFluid& f, const StoneKinema
   return F;
 }
 
+// Turbulent dispersion: stone k's seen fluctuation advances one fluid step.
+void UnresolvedCoupling::disperse(std::size_t k, const StoneKinematics& s) {
+  const LocalFluid& f = local_[k];
+  const double slip = (f.velocity - s.velocity).norm();
+  const Eigen::Vector3d xi = standardNormal3(p_.seed, world_.particles().id[k], fluid_.steps());
+  seen_[k] = nextSeenFluctuation(seen_[k], f.k_m2_s2, f.dissipation_m2_s3, slip, p_.dt_s, xi);
+}
+
 // The fluid's force fields for the next step: the implicit drag (beta, u_b) and the explicit
 // source (-lifts - deferred correction of each stone, spread with its weights, plus
 // (1 - eps) grad p with grad p = cs2 grad rho by central differences; a non-Fluid neighbour
@@ -269,6 +284,7 @@ void UnresolvedCoupling::writeFluidFields() {
   beta_.assign(n, 0.0);
   explicit_.assign(n, Eigen::Vector3d::Zero());
   pending_.resize(n, Eigen::Vector3d::Zero());  // stones added since the last step owe nothing
+  seen_.resize(n, Eigen::Vector3d::Zero());
   liftsAtStart_.assign(n, Eigen::Vector3d::Zero());
   const double betaScale = p_.fluidDensity_kg_m3 * std::pow(p_.dx_m, 3) / p_.dt_s;  // kg/s per lattice beta
   const double velocityScale = p_.dt_s / p_.dx_m;
@@ -277,9 +293,17 @@ void UnresolvedCoupling::writeFluidFields() {
 #pragma omp parallel for schedule(dynamic, 4) if (n >= 16)
   for (std::size_t k = 0; k < n; ++k) {
     const StoneKinematics kin{P.velocity[k], P.angularVelocity[k], 2.0 * P.radius[k]};
-    beta_[k] = dragCoefficient(local_[k], kin, P.radius[k] * p_.voidFraction.smoothing);
     Eigen::Vector3d torque;
     liftsAtStart_[k] = lifts(local_[k], kin, &torque);
+    if (p_.forces.turbulentDispersion) {  // the drag law sees u + u'; the drag on u' is explicit
+      disperse(k, kin);
+      LocalFluid seen = local_[k];
+      seen.velocity += seen_[k];
+      beta_[k] = dragCoefficient(seen, kin, P.radius[k] * p_.voidFraction.smoothing);
+      liftsAtStart_[k] += beta_[k] * seen_[k];
+    } else {
+      beta_[k] = dragCoefficient(local_[k], kin, P.radius[k] * p_.voidFraction.smoothing);
+    }
     explicit_[k] = liftsAtStart_[k] + pending_[k];
   }
   for (std::size_t k = 0; k < n; ++k) {
@@ -334,7 +358,7 @@ void UnresolvedCoupling::subcycle() {
       const LocalFluid& f = local_[k];
       const StoneKinematics kin{P.velocity[i], P.angularVelocity[i], 2.0 * P.radius[i]};
       Eigen::Vector3d T;
-      Eigen::Vector3d F = beta_[k] * (uNew_[k] - kin.velocity) + lifts(f, kin, &T);
+      Eigen::Vector3d F = beta_[k] * (uNew_[k] + seen_[k] - kin.velocity) + lifts(f, kin, &T);
       received[k] += F / subcycles_;
       const double V = M_PI / 6.0 * std::pow(kin.diameter_m, 3);
       if (p_.forces.buoyancy) F -= V * f.density_kg_m3 * p_.gravity_m_s2;
@@ -360,14 +384,17 @@ void UnresolvedCoupling::subcycle() {
     balance_.fromFluid += explicit_[k] + implicit_[k];
   }
   pending_.assign(P.size(), Eigen::Vector3d::Zero());
+  std::vector<Eigen::Vector3d> seen(P.size());
   for (std::size_t i = 0; i < P.size(); ++i) {
     const std::size_t k = original[i];
     pending_[i] = received[k] - liftsAtStart_[k] - implicit_[k];
     balance_.pending += pending_[i];
+    seen[i] = seen_[k];
   }
+  seen_ = std::move(seen);
 }
 
-// [anchor count, anchors (centre, radius), pending load of each stone]. The anchors are those of
+// [anchor count, anchors (centre, radius), pending load of each stone, seen fluctuation of each stone]. The anchors are those of
 // the last mapping, which still include a stone removed at the outlet during the step after it: a
 // checkpoint written then has one anchor more than stones, and the restart must keep it so that
 // the next mapping matches the uninterrupted run's (found by run_killed_at_random_moments).
@@ -376,15 +403,16 @@ std::vector<double> UnresolvedCoupling::exportState() const {
   for (const LatticeSphere& a : eps_.anchors())
     s.insert(s.end(), {a.centre[0], a.centre[1], a.centre[2], a.radius});
   for (const Eigen::Vector3d& p : pending_) s.insert(s.end(), {p[0], p[1], p[2]});
+  for (const Eigen::Vector3d& u : seen_) s.insert(s.end(), {u[0], u[1], u[2]});
   return s;
 }
 
 void UnresolvedCoupling::importState(const std::vector<double>& s) {
   const std::size_t n = world_.particles().size();
   const std::size_t a = s.empty() ? 0 : std::size_t(s[0]);
-  if (s.empty() || s.size() != 1 + 4 * a + 3 * n)
+  if (s.empty() || s.size() != 1 + 4 * a + 6 * n)
     throw std::runtime_error("unresolved coupling checkpoint holds " + std::to_string(s.size()) + " values, expected " +
-                             std::to_string(1 + 4 * a + 3 * n) + " for " + std::to_string(a) + " anchors and " +
+                             std::to_string(1 + 4 * a + 6 * n) + " for " + std::to_string(a) + " anchors and " +
                              std::to_string(n) + " stones");
   std::vector<LatticeSphere> anchors(a);
   for (std::size_t k = 0; k < a; ++k) {
@@ -394,6 +422,9 @@ void UnresolvedCoupling::importState(const std::vector<double>& s) {
   pending_.assign(n, Eigen::Vector3d::Zero());
   const double* p = s.data() + 1 + 4 * a;
   for (std::size_t k = 0; k < n; ++k) pending_[k] = Eigen::Vector3d(p[3 * k], p[3 * k + 1], p[3 * k + 2]);
+  seen_.assign(n, Eigen::Vector3d::Zero());
+  const double* u = p + 3 * n;
+  for (std::size_t k = 0; k < n; ++k) seen_[k] = Eigen::Vector3d(u[3 * k], u[3 * k + 1], u[3 * k + 2]);
   eps_.restore(anchors);
 }
 

@@ -58,6 +58,9 @@ struct UnresolvedForces {
   // false: the cells' apparent viscosity alone (a coarse cell's shear rate is that of the pipe
   // flow, ~U/D, and overstates mu near a stone by (D/d)^(1-n)).
   bool particleShearRate = true;
+  // The fluctuation of the k-epsilon field the stone sees, added to the velocity its drag sees
+  // (forces/TurbulentDispersion.h); needs the fluid's k-epsilon.
+  bool turbulentDispersion = false;
 };
 
 struct UnresolvedParams {
@@ -69,6 +72,7 @@ struct UnresolvedParams {
   UnresolvedForces forces;
   VoidFractionParams voidFraction;
   Rheology rheology;  // power law only; Newtonian fluids use the cells' viscosity
+  std::uint64_t seed = 1;  // of the turbulent dispersion's deviates
 };
 
 // Momentum exchanged in the last step, N (force on the stones; the fluid received minus it).
@@ -98,8 +102,9 @@ class UnresolvedCoupling {
   const std::vector<LocalFluid>& localFluid() const { return local_; }
   const ExchangeBalance& balance() const { return balance_; }  // over all blocks
 
-  // Checkpoint: the footprint anchors and the deferred exchange (the fluid's fields are in its
-  // own state, the stones' in the DEM's). import after the World and the fluid are restored.
+  // Checkpoint: the footprint anchors, the deferred exchange and the seen fluctuations (the
+  // fluid's fields are in its own state, the stones' in the DEM's). import after the World and
+  // the fluid are restored.
   std::vector<double> exportState() const;
   void importState(const std::vector<double>& state);
   int subcycles() const { return subcycles_; }
@@ -110,7 +115,7 @@ class UnresolvedCoupling {
   void writeFluidFields();
   void implicitDragOnStones();
   void subcycle();
-  static constexpr std::size_t kSampled = 12;  // values fluidAt gives per cell
+  std::size_t sampled_ = 12;  // values fluidAt gives per cell: 12, 14 with k and eps
   void localFluidOfCells();
   void fluidAt(std::size_t cell, double* out) const;
   LocalFluid localFluid(const double* sums) const;
@@ -121,6 +126,7 @@ class UnresolvedCoupling {
   double dragCoefficient(const LocalFluid& f, const StoneKinematics& s, double kernelRadius_m) const;
   LocalFluid atSlip(const LocalFluid& f, const StoneKinematics& s, const Eigen::Vector3d& relative) const;
   Eigen::Vector3d lifts(const LocalFluid& f, const StoneKinematics& s, Eigen::Vector3d* torque) const;
+  void disperse(std::size_t k, const StoneKinematics& s);
   double forceScale() const;  // N per lattice force
 
   lbm::Fluid& fluid_;
@@ -139,6 +145,7 @@ class UnresolvedCoupling {
   std::vector<double> beta_;
   std::vector<Eigen::Vector3d> explicit_, implicit_, uNew_, liftsAtStart_;
   std::vector<Eigen::Vector3d> pending_;  // per stone, in the order after the last step
+  std::vector<Eigen::Vector3d> seen_;     // turbulent dispersion's u' (m/s), in the same order
   // Per cell, where need_: the interstitial velocity, density, shear rate and apparent viscosity
   // (lattice units) of the fluid; velocity and density also in the ghosts of linked faces.
   std::vector<char> need_;

@@ -114,7 +114,8 @@ endif()
 ballast_test(unresolved_tests LABEL unit LIBS ballast_coupling SOURCES
   unresolved/test_void_fraction.cpp
   unresolved/test_forces.cpp
-  unresolved/test_drag_table.cpp)
+  unresolved/test_drag_table.cpp
+  unresolved/test_turbulent_dispersion.cpp)
 ballast_test(unresolved_coupling_tests LABEL unit LIBS ballast_coupling SOURCES
   unresolved/test_unresolved_coupling.cpp)
 # Settling and packed bed: ~20 s in Release, label validation (the sanitizer pass skips them).

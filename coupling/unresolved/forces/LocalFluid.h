@@ -15,6 +15,8 @@ struct LocalFluid {
   double shearRate_1_s = 0.0;    // the cells' shear rate
   double density_kg_m3 = 1000.0;
   double eps = 1.0;              // fluid volume fraction
+  double k_m2_s2 = 0.0;          // turbulent kinetic energy (k-epsilon; with turbulent dispersion only)
+  double dissipation_m2_s3 = 0.0;  // its dissipation rate
 };
 
 // The slurry's rheology in SI (paper Eq. 12), for the viscosity a stone's drag sees.

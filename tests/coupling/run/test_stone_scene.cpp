@@ -89,6 +89,28 @@ TEST(StoneScene, RestartWithKEpsilonContinuesBitForBit) {
   expectRestartBitForBit("stone_restart_rans", {"les.enabled=false", "rans.model=\"k_epsilon\""});
 }
 
+// Turbulent dispersion keeps each stone's seen fluctuation u' in the checkpoint (its deviates are
+// keyed by seed, stone and step, not drawn from a stream); the absorbing outlet is stateless. The
+// fluctuation acts: the stones end elsewhere than without it.
+TEST(StoneScene, RestartWithTurbulentDispersionContinuesBitForBit) {
+  const std::vector<std::string> rans = {"les.enabled=false", "rans.model=\"k_epsilon\"", "outlet.absorbing=true"};
+  auto dispersed = rans;
+  dispersed.push_back("coupling.turbulent_dispersion=true");
+  expectRestartBitForBit("stone_restart_dispersion", dispersed);
+  auto end = [](std::vector<std::string> o) {
+    o.push_back("run.end_time_s=0.4");
+    Simulation run(test::sceneFrom("tests/coupling/run/tiny_stone_pipe.toml", o),
+                   RunOptions{fs::path(::testing::TempDir()) / "stone_dispersion_effect", true, false});
+    EXPECT_EQ(run.run().exitCode, 0);
+    return run.stones()->world().particles().position;
+  };
+  const auto with = end(dispersed), without = end(rans);
+  ASSERT_EQ(with.size(), without.size());
+  double moved = 0.0;
+  for (std::size_t i = 0; i < with.size(); ++i) moved += (with[i] - without[i]).norm();
+  EXPECT_GT(moved, 1e-6) << "the dispersion changed nothing";
+}
+
 // The resolved route's checkpoint carries the sphere mapping (owners of the covered cells, marked
 // Solid again on restart), the previous step's loads and the mass bookkeeping: a 20 mm stone at
 // 8 cells per diameter lifted by a fast ramp in a small viscous pipe continues bit for bit.

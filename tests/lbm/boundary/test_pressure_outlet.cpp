@@ -77,8 +77,8 @@ TEST(AbsorbingOutlet, PlanePulseLeavesTheColumn) {
 // it answers the start at once with a rarefaction of U/2 (p' = rho0 c_s (u - U) and p' = -rho0 c_s u
 // for a wave leaving downwards); the crossing fronts give 1.5 U until the inlet's front leaves
 // (step ~400), the remainder decays per transit: measured 1.49 U, 0.98 U at step 500, 1.017 U at
-// step 700, within 0.25 % from step 900 on. Tolerance: max |Q_out / (U A) - 1| over steps 900-2400 below 1 %; the fixed
-// outlet is above 0.5 there (measured 1.1).
+// step 700, within 0.25 % from step 900 on. Tolerance: max |Q_out / (U A) - 1| over steps
+// 900-2400 below 1 %; the fixed outlet is above 0.5 there (measured 1.1).
 TEST(AbsorbingOutlet, StartedInflowDoesNotRing) {
   const double U = 0.02, area = kNxy * kNxy;
   double swing[2];
