@@ -176,7 +176,7 @@ void warnIfDragLatticeDiverges(const coupling::DragCase& c) {
   std::fprintf(stderr,
                "ballast: warning: drag Re %g at %g cells per diameter relaxes at tau = %.4f: below 0.53 the %s "
                "runs measured so far diverged at the inlet (docs/speed-vs-error.md); --collision regularized "
-               "ran them\n",
+               "ran them (TRT: --trt-magic 0.1 ran Re 100 at tau 0.519, not Re 300 at 0.506)\n",
                c.re, c.cellsPerDiameter, tau, c.collision == lbm::CollisionKind::TRT ? "TRT" : "BGK");
 }
 
@@ -221,6 +221,8 @@ int cli(int argc, char** argv, const Ranks& ranks) {
   drag->add_flag("--les", dragBase.les, "Smagorinsky closure (Re ~ 1000)");
   drag->add_flag("--absorbing-outlet", dragBase.absorbingOutlet, "outlet that lets plane pressure waves out instead of reflecting them");
   drag->add_flag("--simple", dragSimple, "simple bounce-back instead of Bouzidi");
+  drag->add_option("--trt-magic", dragBase.trtMagic, "TRT's Lambda = (tau+ - 1/2)(tau- - 1/2) (default 3/16)")
+      ->check(CLI::Range(1e-3, 1.0));
   drag->add_option("--collision", dragBase.collision, "collision operator: bgk, trt (default) or regularized")
       ->transform(CLI::CheckedTransformer(std::map<std::string, lbm::CollisionKind>{
           {"bgk", lbm::CollisionKind::BGK}, {"trt", lbm::CollisionKind::TRT},

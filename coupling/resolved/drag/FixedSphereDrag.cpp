@@ -61,6 +61,7 @@ DragLattice dragLattice(const DragCase& c) {
   m.les = c.les;
   m.absorbingOutlet = c.absorbingOutlet;
   m.collision = c.collision;
+  m.trtMagic = c.trtMagic;
   m.precision = c.precision;
   return l;
 }

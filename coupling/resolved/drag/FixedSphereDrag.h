@@ -29,6 +29,7 @@ struct DragCase {
   bool les = false;               // Smagorinsky (needed at Re ~ 1000)
   bool absorbingOutlet = false;   // the outlet lets plane pressure waves out (lbm/boundary/PressureOutlet.h)
   lbm::CollisionKind collision = lbm::CollisionKind::TRT;
+  double trtMagic = 3.0 / 16.0;   // TRT's Lambda = (tau+ - 1/2)(tau- - 1/2)
   lbm::Precision precision = lbm::Precision::Double;  // storage of the populations
   SphereBoundary boundary = SphereBoundary::Bouzidi;
   double flowThroughs = 3.0;      // minimum run length in L / U
