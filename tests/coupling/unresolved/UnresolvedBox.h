@@ -15,13 +15,15 @@ struct Setup {
   std::unique_ptr<UnresolvedCoupling> coupling;
 };
 
-// A box of n cells (dx_m) of a Newtonian fluid (rho_f, mu) with stones of density rho_s.
+// A box of n cells (dx_m) of a Newtonian fluid (rho_f, mu) with stones of density rho_s, and
+// optionally a k-epsilon closure.
 inline Setup makeBox(std::array<int, 3> n, std::array<bool, 3> periodic, bool flowZ, double dx, double dt, double rhoF,
               double mu, double rhoS, Eigen::Vector3d gravity, const std::vector<dem::StoneSpec>& stones,
-              UnresolvedParams p) {
+              UnresolvedParams p, const lbm::RansSettings& rans = {}) {
   Setup s;
   lbm::FluidModel m;
   m.nu = mu / rhoF * dt / (dx * dx);
+  m.rans = rans;
   m.volumeAveraged = true;
   s.fluid = lbm::makeFluid(m, lbm::Box(n, periodic, flowZ), lbm::Block(n));
   dem::Material stone;

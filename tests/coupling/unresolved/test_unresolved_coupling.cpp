@@ -3,6 +3,8 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <cstdio>
+#include <limits>
 
 #include "UnresolvedBox.h"
 
@@ -27,24 +29,30 @@ Eigen::Vector3d fluidMomentum(const lbm::Fluid& f, double rhoF, double dx, doubl
 }
 }  // namespace
 
-// Eq. 5 with Newton's third law, measured on the lattice itself: in a periodic box the fluid's
-// momentum changes per step by exactly the force it was given (Guo forcing adds F, streaming and
-// the mass source add nothing), which is minus what the stones were given (drag + lifts) up to
-// the deferred part, plus the (1 - eps) grad p term, which is not an exchange (Eq. 4).
-TEST(UnresolvedCoupling, MomentumGivenToStonesIsTakenFromTheFluid) {
+namespace {
+std::vector<dem::StoneSpec> threeStones(double dx) {
   std::vector<dem::StoneSpec> stones(3);
-  const double dx = 0.015, dt = 1e-3, rhoF = 1100.0;
   for (int k = 0; k < 3; ++k) {
     stones[k].radius_m = 0.5 * dx * (1.0 + k);
     stones[k].position_m = Eigen::Vector3d(6.3 + 2.7 * k, 8.1 - k, 7.2 + 3.3 * k) * dx;
     stones[k].velocity_m_s = Eigen::Vector3d(0.1 * k, -0.05, 0.2 - 0.1 * k);
     stones[k].angular_velocity_rad_s = Eigen::Vector3d(3.0, -2.0 * k, 1.0);
   }
-  auto s = makeBox({18, 18, 22}, {true, true, true}, false, dx, dt, rhoF, 0.05, 2650.0, Eigen::Vector3d::Zero(), stones,
-                   UnresolvedParams{});
-  Eigen::Vector3d pendingBefore = Eigen::Vector3d::Zero(), stonesTotal = Eigen::Vector3d::Zero();
+  return stones;
+}
+
+// Per step: the fluid's momentum change is the force it was given, and the stones received what
+// the fluid gave plus the change of the deferred part; over the run the two cancel. The fluid's
+// momentum P is a sum of N = cells x Q populations: where the fluid streams, its round-off bound
+// N eps |P| (1.5e-11 |P| here; measured 1.8e-13 |P|) is allowed on top of the relative tolerance.
+void expectMomentumBalance(test::Setup& s, double rhoF, double dx, double dt) {
+  const Eigen::Vector3d pendingStart = s.coupling->balance().pending;
+  Eigen::Vector3d pendingBefore = pendingStart, stonesTotal = Eigen::Vector3d::Zero();
   const Eigen::Vector3d fluidStart = fluidMomentum(*s.fluid, rhoF, dx, dt);
+  const double roundoff = double(s.fluid->block().cellCount() * std::size_t(s.fluid->lattice().Q)) *
+                         std::numeric_limits<double>::epsilon() * fluidStart.norm();
   Eigen::Vector3d correctionTotal = Eigen::Vector3d::Zero();
+  double worstDeferred = 0.0;
   for (int step = 0; step < 30; ++step) {
     const Eigen::Vector3d before = fluidMomentum(*s.fluid, rhoF, dx, dt);
     s.coupling->step();
@@ -52,14 +60,50 @@ TEST(UnresolvedCoupling, MomentumGivenToStonesIsTakenFromTheFluid) {
     const Eigen::Vector3d fluidForce = (fluidMomentum(*s.fluid, rhoF, dx, dt) - before) / dt;
     const double scale = e.toStones.norm() + e.fromFluid.norm();
     ASSERT_GT(scale, 0.0);
-    EXPECT_LT((fluidForce - (e.pressureCorrection - e.fromFluid)).norm(), 1e-9 * scale) << "step " << step;
+    EXPECT_LT((fluidForce - (e.pressureCorrection - e.fromFluid)).norm(), 1e-9 * scale + roundoff / dt) << "step " << step;
     EXPECT_LT((e.toStones - e.fromFluid - (e.pending - pendingBefore)).norm(), 1e-12 * scale) << "step " << step;
     pendingBefore = e.pending;
+    worstDeferred = std::max(worstDeferred, e.pending.norm() / e.toStones.norm());
     stonesTotal += e.toStones * dt;
     correctionTotal += e.pressureCorrection * dt;
   }
-  // Over the run: the fluid lost what the stones gained, up to the last deferred step.
+  // Over the run: the fluid lost what the stones gained, up to the deferred parts at both ends.
   const Eigen::Vector3d fluidGain = fluidMomentum(*s.fluid, rhoF, dx, dt) - fluidStart - correctionTotal;
-  EXPECT_LT((fluidGain + stonesTotal - pendingBefore * dt).norm(), 1e-9 * stonesTotal.norm());
+  EXPECT_LT((fluidGain + stonesTotal - (pendingBefore - pendingStart) * dt).norm(),
+            1e-9 * stonesTotal.norm() + roundoff);
+  // The deferred part is what the DEM sub-steps' re-evaluated drag adds (measured 6.5e-4 and
+  // 8.7e-4 of the force); a force the stones get but the fluid gets only a step later shows here
+  // (the drag on u' left out of the fluid's explicit source: 1.4e-2).
+  std::printf("largest deferred part: %.3g of the force on the stones\n", worstDeferred);
+  EXPECT_LT(worstDeferred, 5e-3);
+}
+}  // namespace
+
+// Eq. 5 with Newton's third law, measured on the lattice itself: in a periodic box the fluid's
+// momentum changes per step by exactly the force it was given (Guo forcing adds F, streaming and
+// the mass source add nothing), which is minus what the stones were given (drag + lifts) up to
+// the deferred part, plus the (1 - eps) grad p term, which is not an exchange (Eq. 4).
+TEST(UnresolvedCoupling, MomentumGivenToStonesIsTakenFromTheFluid) {
+  const double dx = 0.015, dt = 1e-3, rhoF = 1100.0;
+  auto s = makeBox({18, 18, 22}, {true, true, true}, false, dx, dt, rhoF, 0.05, 2650.0, Eigen::Vector3d::Zero(),
+                   threeStones(dx), UnresolvedParams{});
+  expectMomentumBalance(s, rhoF, dx, dt);
 }
 
+// The same with turbulent dispersion: the drag on the seen fluctuation u' is given to the fluid
+// like the lifts. The fluid streams at 0.05 m/s through the box with k-epsilon, so that k (from
+// the 5 % intensity of the mean speed) and the stones' u' (~2.5 mm/s, ~2 % of their slip) are not
+// zero: a drag on u' that the fluid did not get would show at ~1e-2 of the exchange.
+TEST(UnresolvedCoupling, MomentumBalanceHoldsWithTurbulentDispersion) {
+  const double dx = 0.015, dt = 1e-3, rhoF = 1100.0, u = 0.05 * dt / dx;
+  UnresolvedParams p;
+  p.forces.turbulentDispersion = true;
+  lbm::RansSettings rans;
+  rans.model = lbm::RansModel::KEpsilon;
+  auto s = makeBox({18, 18, 22}, {true, true, true}, false, dx, dt, rhoF, 0.05, 2650.0, Eigen::Vector3d::Zero(),
+                   threeStones(dx), p, rans);
+  s.fluid->initialize([u](std::array<int, 3>, double& rho, std::array<double, 3>& v) { rho = 1.0, v = {0.0, 0.0, u}; });
+  s.coupling->step();
+  ASSERT_GT(s.coupling->localFluid()[0].k_m2_s2, 0.0);
+  expectMomentumBalance(s, rhoF, dx, dt);
+}
