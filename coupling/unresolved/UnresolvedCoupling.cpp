@@ -25,7 +25,6 @@ UnresolvedCoupling::UnresolvedCoupling(lbm::Fluid& fluid, dem::World& world, Unr
   if (p_.dx_m <= 0.0 || p_.dt_s <= 0.0) throw std::invalid_argument("unresolved coupling: dx and dt must be > 0");
   if (p_.forces.turbulentDispersion && !fluid_.rans())
     throw std::invalid_argument("unresolved coupling: turbulent dispersion needs the fluid's k-epsilon");
-  if (p_.forces.turbulentDispersion) sampled_ = 14;
   subcycles_ = p_.subcycles > 0 ? p_.subcycles : int(std::ceil(p_.dt_s / world_.stableTimeStep()));
   if (p_.dt_s / subcycles_ > world_.stableTimeStep())
     throw std::invalid_argument("unresolved coupling: dt_fluid / subcycles = " + std::to_string(p_.dt_s / subcycles_) +
@@ -124,9 +123,9 @@ void UnresolvedCoupling::localFluidOfCells() {
   footprintCells_.clear();
   for (std::size_t i : needed_)
     if (need_[i] == 2) slot_[i] = std::uint32_t(footprintCells_.size()), footprintCells_.push_back(i);
-  cellFluid_.resize(footprintCells_.size() * sampled_);
+  cellFluid_.resize(footprintCells_.size() * sampled());
 #pragma omp parallel for schedule(static)
-  for (std::size_t n = 0; n < footprintCells_.size(); ++n) fluidAt(footprintCells_[n], &cellFluid_[n * sampled_]);
+  for (std::size_t n = 0; n < footprintCells_.size(); ++n) fluidAt(footprintCells_[n], &cellFluid_[n * sampled()]);
 }
 
 // Whether a neighbour's snapshot holds the fluid there: a Fluid cell, or a ghost the exchange filled.
@@ -139,9 +138,9 @@ Eigen::Vector3d UnresolvedCoupling::velocity(std::size_t i) const {
   return {velocity_[0][i], velocity_[1][i], velocity_[2][i]};
 }
 
-// The fluid of cell i as a stone samples it (sampled_ values): velocity, vorticity, convective
-// acceleration (3 each), viscosity, shear rate and eps, with turbulent dispersion k and epsilon. Derivatives are central differences of
-// the cell values; across a Wall neighbour the velocity is the wall's (zero), every other
+// The fluid of cell i as a stone samples it (sampled() values): velocity, vorticity, convective
+// acceleration (3 each), viscosity, shear rate and eps, with turbulent dispersion also k and
+// epsilon. Derivatives are central differences of the cell values; across a Wall neighbour the velocity is the wall's (zero), every other
 // neighbour whose fluid is not known repeats the cell's own value.
 void UnresolvedCoupling::fluidAt(std::size_t i, double* out) const {
   const auto& b = fluid_.block();
@@ -165,7 +164,7 @@ void UnresolvedCoupling::fluidAt(std::size_t i, double* out) const {
   out[9] = nu_[i];
   out[10] = gammaDot_[i];
   out[11] = eps_.epsilon()[i];
-  if (sampled_ > 12) out[12] = fluid_.rans()->k()[i], out[13] = fluid_.rans()->epsilon()[i];
+  if (p_.forces.turbulentDispersion) out[12] = fluid_.rans()->k()[i], out[13] = fluid_.rans()->epsilon()[i];
 }
 
 // The footprint's weighted sums of fluidAt, in SI units.
@@ -180,23 +179,24 @@ LocalFluid UnresolvedCoupling::localFluid(const double* s) const {
   out.viscosity_Pa_s = p_.fluidDensity_kg_m3 * s[9] * nu0;
   out.shearRate_1_s = s[10] / p_.dt_s;
   out.eps = s[11];
-  if (sampled_ > 12) out.k_m2_s2 = s[12] * u0 * u0, out.dissipation_m2_s3 = s[13] * u0 * u0 / p_.dt_s;
+  if (p_.forces.turbulentDispersion) out.k_m2_s2 = s[12] * u0 * u0, out.dissipation_m2_s3 = s[13] * u0 * u0 / p_.dt_s;
   return out;
 }
 
 void UnresolvedCoupling::sampleFluid() {
   snapshot(true);
+  const std::size_t width = sampled();
   all_.resize(spheres_.size());
   for (std::size_t k = 0; k < all_.size(); ++k) all_[k] = k;
-  sums_.sum(all_, int(sampled_), [&](std::size_t k) -> const Footprint& { return eps_.footprint(k); },
+  sums_.sum(all_, int(width), [&](std::size_t k) -> const Footprint& { return eps_.footprint(k); },
             [&](std::size_t k, std::size_t n, double* acc) {
               const Footprint& f = eps_.footprint(k);
-              const double* v = &cellFluid_[slot_[f.cell[n]] * sampled_];
-              for (std::size_t a = 0; a < sampled_; ++a) acc[a] += f.weight[n] * v[a];
+              const double* v = &cellFluid_[slot_[f.cell[n]] * width];
+              for (std::size_t a = 0; a < width; ++a) acc[a] += f.weight[n] * v[a];
             },
             summed_);
   local_.resize(spheres_.size());
-  for (std::size_t k = 0; k < spheres_.size(); ++k) local_[k] = localFluid(&summed_[k * sampled_]);
+  for (std::size_t k = 0; k < spheres_.size(); ++k) local_[k] = localFluid(&summed_[k * width]);
 }
 
 // The fluid state a drag law sees at relative velocity r: for a power-law slurry the viscosity
@@ -295,14 +295,15 @@ void UnresolvedCoupling::writeFluidFields() {
     const StoneKinematics kin{P.velocity[k], P.angularVelocity[k], 2.0 * P.radius[k]};
     Eigen::Vector3d torque;
     liftsAtStart_[k] = lifts(local_[k], kin, &torque);
+    const double kernelRadius = P.radius[k] * p_.voidFraction.smoothing;
     if (p_.forces.turbulentDispersion) {  // the drag law sees u + u'; the drag on u' is explicit
       disperse(k, kin);
       LocalFluid seen = local_[k];
       seen.velocity += seen_[k];
-      beta_[k] = dragCoefficient(seen, kin, P.radius[k] * p_.voidFraction.smoothing);
+      beta_[k] = dragCoefficient(seen, kin, kernelRadius);
       liftsAtStart_[k] += beta_[k] * seen_[k];
     } else {
-      beta_[k] = dragCoefficient(local_[k], kin, P.radius[k] * p_.voidFraction.smoothing);
+      beta_[k] = dragCoefficient(local_[k], kin, kernelRadius);
     }
     explicit_[k] = liftsAtStart_[k] + pending_[k];
   }
@@ -394,8 +395,8 @@ void UnresolvedCoupling::subcycle() {
   seen_ = std::move(seen);
 }
 
-// [anchor count, anchors (centre, radius), pending load of each stone, seen fluctuation of each stone]. The anchors are those of
-// the last mapping, which still include a stone removed at the outlet during the step after it: a
+// [anchor count, anchors (centre, radius), pending load of each stone, seen fluctuation of each
+// stone]. The anchors are those of the last mapping, which still include a stone removed at the outlet during the step after it: a
 // checkpoint written then has one anchor more than stones, and the restart must keep it so that
 // the next mapping matches the uninterrupted run's (found by run_killed_at_random_moments).
 std::vector<double> UnresolvedCoupling::exportState() const {

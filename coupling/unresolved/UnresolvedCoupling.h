@@ -115,7 +115,8 @@ class UnresolvedCoupling {
   void writeFluidFields();
   void implicitDragOnStones();
   void subcycle();
-  std::size_t sampled_ = 12;  // values fluidAt gives per cell: 12, 14 with k and eps
+  // Values fluidAt gives per cell: 12, and k and eps with turbulent dispersion.
+  std::size_t sampled() const { return p_.forces.turbulentDispersion ? 14 : 12; }
   void localFluidOfCells();
   void fluidAt(std::size_t cell, double* out) const;
   LocalFluid localFluid(const double* sums) const;
