@@ -100,7 +100,11 @@ int check(const coupling::Scene& s) {
     std::printf("lattice nu       %.6g\n", d.model.nu);
     std::printf("tau              %.6f\n", d.tauNewtonian);
   }
-  if (d.model.les) std::printf("LES              Smagorinsky Cs = %.3g (adds to tau where sheared)\n", d.model.smagorinsky);
+  if (d.model.les && d.model.lesModel == lbm::LesModel::Smagorinsky)
+    std::printf("LES              Smagorinsky Cs = %.3g (adds to tau where sheared)\n", d.model.smagorinsky);
+  if (d.model.les && d.model.lesModel == lbm::LesModel::Wale)
+    std::printf("LES              WALE Cw = %.3g (nu_t from the last step's velocity gradient; 0 in pure shear, "
+                "no margin at the viscosity floor)\n", d.model.wale);
   if (d.model.rans.model != lbm::RansModel::None)
     std::printf("RANS             %s: inlet intensity %.3g, length scale %.3g cells, nu_t <= %.3g (tau <= %.3f); "
                 "k, eps, nu_t per cell at run time (docs/turbulence.md)\n",

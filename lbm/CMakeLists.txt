@@ -3,6 +3,7 @@
 add_library(ballast_lbm STATIC
   Fluid.cpp
   turbulence/KEpsilonTransport.cpp
+  turbulence/WaleClosure.cpp
   geometry/Voxelize.cpp
   inlet/InletLaw.cpp
   io/FluidVtk.cpp

@@ -20,7 +20,7 @@ std::string FluidModel::describe() const {
   s += collision == CollisionKind::BGK ? " BGK" : collision == CollisionKind::TRT ? " TRT" : " regularized";
   s += precision == Precision::Double ? " double" : " single";
   s += powerLaw ? ", power-law viscosity" : ", Newtonian";
-  if (les) s += " + Smagorinsky LES";
+  if (les) s += lesModel == LesModel::Wale ? " + WALE LES" : " + Smagorinsky LES";
   if (rans.model == RansModel::KEpsilon) s += " + k-epsilon (log-law wall functions on halfway bounce-back walls)";
   if (rans.model == RansModel::LamBremhorst) s += " + low-Re k-epsilon (Lam-Bremhorst)";
   if (volumeAveraged) s += ", volume-averaged (void fraction, momentum and mass sources)";

@@ -22,12 +22,14 @@
 #include "lbm/grid/PlaneExchange.h"
 #include "lbm/rheology/PowerLawViscosity.h"
 #include "lbm/turbulence/KEpsilonTransport.h"
+#include "lbm/turbulence/Wale.h"
 
 namespace ballast::lbm {
 
 enum class LatticeKind { D3Q19, D3Q27 };
 enum class CollisionKind { BGK, TRT, Regularized };
 enum class Precision { Double, Single };
+enum class LesModel { Smagorinsky, Wale };
 
 struct FluidModel {
   LatticeKind lattice = LatticeKind::D3Q19;
@@ -41,9 +43,12 @@ struct FluidModel {
   double powerLawN = 1.0;
   double nuMin = 0.0;       // floor
   double nuMax = 0.0;       // cap
-  // Smagorinsky LES.
+  // LES: Smagorinsky (the eddy viscosity solved with the local shear rate) or WALE (from the
+  // velocity gradient of the last step, lbm/turbulence/WaleClosure.h).
   bool les = false;
+  LesModel lesModel = LesModel::Smagorinsky;
   double smagorinsky = 0.17;
+  double wale = kWaleConstant;
   // RANS: standard k-epsilon with wall functions, or Lam-Bremhorst low-Reynolds (exclusive with LES).
   RansSettings rans;
   // Boundaries.

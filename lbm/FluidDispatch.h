@@ -33,9 +33,10 @@ std::unique_ptr<Fluid> withForcing(const FluidModel& m, const Geometry& g, const
 template <class L, class T, class Collision, class Viscosity>
 std::unique_ptr<Fluid> withTurbulence(const FluidModel& m, const Geometry& g, const Block& b, const HaloPtr& h, Collision c,
                                       Viscosity v) {
-  if (m.les) return withForcing<L, T>(m, g, b, h, c, LocalRelaxation<Viscosity, Smagorinsky>{v, {m.smagorinsky}});
-  if (m.rans.model != RansModel::None)
-    return withForcing<L, T>(m, g, b, h, c, LocalRelaxation<Viscosity, RansEddyViscosity>{v, {}});
+  if (m.les && m.lesModel == LesModel::Smagorinsky)
+    return withForcing<L, T>(m, g, b, h, c, LocalRelaxation<Viscosity, Smagorinsky>{v, {m.smagorinsky}});
+  if (m.les || m.rans.model != RansModel::None)  // WALE or k-epsilon: a per-cell nu_t field
+    return withForcing<L, T>(m, g, b, h, c, LocalRelaxation<Viscosity, ObservedEddyViscosity>{v, {}});
   return withForcing<L, T>(m, g, b, h, c, LocalRelaxation<Viscosity, NoTurbulence>{v, {}});
 }
 

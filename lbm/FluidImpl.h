@@ -15,6 +15,7 @@
 #include "lbm/grid/Halo.h"
 #include "lbm/grid/PdfField.h"
 #include "lbm/kernel/StreamCollide.h"
+#include "lbm/turbulence/WaleClosure.h"
 
 namespace ballast::lbm {
 
@@ -23,7 +24,8 @@ class FluidImpl final : public Fluid {
  public:
   using Kernel = StreamCollide<L, T, Collision, Relaxation, Forcing>;
   static constexpr bool volumeAveraged = std::is_same_v<Forcing, VolumeAveragedForce>;
-  static constexpr bool withRans = Relaxation::TurbulenceModel::observesFlow;
+  // k-epsilon or WALE: a per-cell nu_t field, updated after each step (eddy_).
+  static constexpr bool withEddyField = Relaxation::TurbulenceModel::observesFlow;
   // Newtonian + Smagorinsky: the eddy viscosity follows the shear rate, which is not kept per cell.
   static constexpr bool viscosityNeedsInput = !Relaxation::needsState && Relaxation::TurbulenceModel::shearDependent;
 
@@ -49,17 +51,23 @@ class FluidImpl final : public Fluid {
       kernel_.forcing.eps = eps_.data();
       kernel_.forcing.mass = mass_.data();
     }
-    if constexpr (withRans) {
-      rans_ = std::make_unique<KEpsilonTransport>(b, links_, L::c, L::w, g, m.rans);
+    if constexpr (withEddyField) {
+      if (m.rans.model != RansModel::None) {
+        auto rans = std::make_unique<KEpsilonTransport>(b, links_, L::c, L::w, g, m.rans);
+        if constexpr (Relaxation::needsState)
+          rans->setViscosityLaw([v = kernel_.relaxation.viscosity](double sigma) { return v.nuAtStress(sigma); });
+        if constexpr (volumeAveraged) rans->setVoidFraction(eps_.data());
+        rans_ = rans.get();
+        eddy_ = std::move(rans);
+      } else {
+        eddy_ = std::make_unique<WaleClosure>(b, m.wale, kWaleEddyViscosityCap);
+      }
       auto& t = kernel_.relaxation.turbulence;
-      t.nuT = rans_->eddyViscosity();
-      for (int a = 0; a < 3; ++a) t.velocity[a] = rans_->velocity(a);
-      t.shearRate = rans_->shearRate();
-      t.nuMolecular = rans_->nuMolecular();
-      if constexpr (Relaxation::needsState)
-        rans_->setViscosityLaw([v = kernel_.relaxation.viscosity](double sigma) { return v.nuAtStress(sigma); });
-      if constexpr (volumeAveraged) rans_->setVoidFraction(eps_.data());
-      rans_->initialize(0.0);
+      t.nuT = eddy_->eddyViscosity();
+      for (int a = 0; a < 3; ++a) t.velocity[a] = eddy_->velocity(a);
+      t.shearRate = eddy_->shearRate();
+      t.nuMolecular = eddy_->nuMolecular();
+      eddy_->initialize(0.0);
     }
   }
 
@@ -85,16 +93,16 @@ class FluidImpl final : public Fluid {
       for (int q = 0; q < L::Q; ++q) now.post(q, i) = before.post(q, i) = T(feq[q]);
     }
     if constexpr (Relaxation::needsState) std::fill(shear_.begin(), shear_.end(), 0.0);
-    if constexpr (withRans) rans_->initialize(meanSpeed());
+    if constexpr (withEddyField) eddy_->initialize(meanSpeed());
     steps_ = 0;
   }
 
   void step() override {
     const View& in = current();
     exchangePopulations(block_, *halo_, in, haloBuffers_);
-    if (rans_)
-      applyNoSlipWall(block_, flags_, links_.wall, rans_->wallScheme(model_.wallScheme), in, wallLost_,
-                      rans_->linkWallVelocity());
+    if (eddy_)
+      applyNoSlipWall(block_, flags_, links_.wall, eddy_->wallScheme(model_.wallScheme), in, wallLost_,
+                      eddy_->linkWallVelocity());
     else
       applyNoSlipWall(block_, flags_, links_.wall, model_.wallScheme, in, wallLost_);
     applyVelocityInlet(links_.inlet, inlet_.data(), model_.rhoInlet, in);
@@ -106,7 +114,7 @@ class FluidImpl final : public Fluid {
     kernel_(block_, flags_, in, view(target, after), shear_.data());
     kept_ = observeNext_, keptLayout_ = layout_;
     current_ = target, layout_ = after, observeNext_ = false;
-    if constexpr (withRans) rans_->update(flags_, *halo_);
+    if constexpr (withEddyField) eddy_->update(flags_, *halo_);
     ++steps_;
   }
   std::int64_t steps() const override { return steps_; }
@@ -114,9 +122,9 @@ class FluidImpl final : public Fluid {
 
   void setInletVelocity(std::array<double, 3> u) override {
     inlet_ = u;
-    if constexpr (withRans) rans_->setInletVelocity(std::sqrt(u[0] * u[0] + u[1] * u[1] + u[2] * u[2]));
+    if constexpr (withEddyField) eddy_->setInletVelocity(std::sqrt(u[0] * u[0] + u[1] * u[1] + u[2] * u[2]));
   }
-  const KEpsilonTransport* rans() const override { return rans_.get(); }
+  const KEpsilonTransport* rans() const override { return rans_; }
   double* momentumSource(int axis) override {
     if constexpr (volumeAveraged) return source_[axis].data();
     return nullptr;
@@ -277,7 +285,7 @@ class FluidImpl final : public Fluid {
 
   double bytesPerCellUpdate() const override {
     return 2.0 * L::Q * sizeof(T) + 1.0 + (Relaxation::needsState ? 24.0 : 0.0) +
-           (volumeAveraged ? 72.0 : 0.0) + (withRans ? 48.0 : 0.0);
+           (volumeAveraged ? 72.0 : 0.0) + (withEddyField ? 48.0 : 0.0);
   }
 
   // The per-cell state besides the populations, in checkpoint order (empty vectors when unused).
@@ -289,8 +297,8 @@ class FluidImpl final : public Fluid {
   std::vector<std::vector<double>*> fields() {
     std::vector<std::vector<double>*> f = {&shear_, &source_[0], &source_[1], &source_[2], &ub_[0],
                                            &ub_[1], &ub_[2], &beta_, &eps_, &mass_};
-    if (rans_)
-      for (std::vector<double>* v : rans_->state()) f.push_back(v);
+    if (eddy_)
+      for (std::vector<double>* v : eddy_->state()) f.push_back(v);
     return f;
   }
 
@@ -338,7 +346,8 @@ class FluidImpl final : public Fluid {
   std::array<double, 3> inlet_{0.0, 0.0, 0.0};
   std::function<void(Fluid&)> hook_;
   std::int64_t steps_ = 0;
-  std::unique_ptr<KEpsilonTransport> rans_;
+  std::unique_ptr<EddyViscosityField> eddy_;  // k-epsilon or WALE, when the closure needs one
+  const KEpsilonTransport* rans_ = nullptr;  // eddy_ when it is the k-epsilon transport
 
   // The outlet's density this step: fixed, or absorbing the column's plane mode (the inlet's
   // mass per step is rho0 (u_in . e_z) A_in, lbm/geometry/Voxelize.cpp).

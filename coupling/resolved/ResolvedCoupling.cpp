@@ -171,18 +171,13 @@ void ResolvedCoupling::step() {
   // (6.6e-4 s against dt = 1.3e-3 s for the ten Cate sphere at h = 0.01 a), so held over the fluid
   // step it overshoots and pumps energy into a stone resting on a wall.
   // Stones leaving at the outlet during the sub-steps are followed by id.
-  const std::vector<std::int64_t> id0(P.id.begin(), P.id.end());
-  std::vector<std::size_t> original(P.size());  // current index -> index at the step's start
-  for (std::size_t k = 0; k < original.size(); ++k) original[k] = k;
+  dem::IndexAtStart original(P);
   for (int s = 0; s < subcycles_; ++s) {
     for (std::size_t i = 0; i < P.size(); ++i)
       world_.setExternalForce(i, totalForce_[original[i]] + (p_.lubrication ? lubricationOn(i) : Eigen::Vector3d::Zero()),
                               torque[original[i]]);
     world_.step(p_.dt_s / subcycles_);
-    if (P.size() != original.size()) {
-      original = dem::indicesIn(id0, P);
-      if (p_.lubrication) findNearStones();  // the near lists hold indices
-    }
+    if (original.follow(P) && p_.lubrication) findNearStones();  // the near lists hold indices
   }
 }
 

@@ -97,7 +97,9 @@ Derived derive(const Scene& s) {
   if (d.mach > 0.15) d.warnings.push_back("Mach " + fmt(d.mach, 3) + " > 0.15: compressibility error ~Ma^2 = " +
                                           fmt(d.mach * d.mach * 100, 2) + " %");
 
-  const bool eddyViscosity = m.les || m.rans.model != lbm::RansModel::None;
+  // The stability map ran Smagorinsky (and counts k-epsilon with it); WALE vanishes in pure shear,
+  // so it gives no such margin: its scenes meet the map's limit without an eddy viscosity.
+  const bool eddyViscosity = (m.les && m.lesModel == lbm::LesModel::Smagorinsky) || m.rans.model != lbm::RansModel::None;
   const StabilityEnvelope envelope = stabilityEnvelope(m.collision, eddyViscosity);
   d.tauLimit = envelope.tauMin;
   d.machLimit = envelope.machMax;
@@ -109,7 +111,7 @@ Derived derive(const Scene& s) {
     // At fixed Mach (dt ~ dx) tau - 1/2 ~ 1/dx: the dx that reaches the limit.
     const double dxOk = dx * (d.tauMin - 0.5) / (d.tauLimit - 0.5);
     std::string remedies;  // only those this scene has not taken yet
-    if (!eddyViscosity) remedies += "turn les.enabled = true, ";
+    if (!eddyViscosity) remedies += m.les ? "use les.model = \"smagorinsky\", " : "turn les.enabled = true, ";
     if (m.collision != lbm::CollisionKind::Regularized) remedies += "use lattice.collision = \"regularized\", ";
     // At fixed dx tau - 1/2 ~ dt ~ Mach: a larger Mach within the map is the cheaper remedy.
     const double machOk = d.mach * (d.tauLimit - 0.5) / (d.tauMin - 0.5);

@@ -29,7 +29,12 @@ lbm::FluidModel readLattice(CaseReader& r, Scene& s) {
   s.maxMach = r.number("lattice.max_mach", closed(0.01, 0.6), 0.3);
   s.refuseBelowTauLimit = r.choice("lattice.stability_limit", {"refuse", "warn"}, "refuse") == "refuse";
   m.les = r.boolean("les.enabled", false);
-  m.smagorinsky = r.number("les.smagorinsky_constant", closed(0.0, 0.5), 0.17);
+  m.lesModel = r.choice("les.model", {"smagorinsky", "wale"}, "smagorinsky") == "wale" ? lbm::LesModel::Wale
+                                                                                      : lbm::LesModel::Smagorinsky;
+  if (m.lesModel == lbm::LesModel::Wale)
+    m.wale = r.number("les.wale_constant", closed(0.0, 1.0), lbm::kWaleConstant);
+  else
+    m.smagorinsky = r.number("les.smagorinsky_constant", closed(0.0, 0.5), 0.17);
   const std::string rans = r.choice("rans.model", {"none", "k_epsilon", "lam_bremhorst"}, "none");
   s.rans.model = rans == "k_epsilon" ? lbm::RansModel::KEpsilon
                  : rans == "lam_bremhorst" ? lbm::RansModel::LamBremhorst : lbm::RansModel::None;

@@ -350,9 +350,7 @@ void UnresolvedCoupling::subcycle() {
   const auto& P = world_.particles();
   const std::size_t n0 = P.size();
   std::vector<Eigen::Vector3d> received(n0, Eigen::Vector3d::Zero());
-  std::vector<std::int64_t> id0(P.id.begin(), P.id.end());
-  std::vector<std::size_t> original(n0);  // current index -> index at the step's start
-  for (std::size_t k = 0; k < n0; ++k) original[k] = k;
+  dem::IndexAtStart original(P);
   const double dt = p_.dt_s / subcycles_;
   for (int s = 0; s < subcycles_; ++s) {
     for (std::size_t i = 0; i < P.size(); ++i) {
@@ -368,7 +366,7 @@ void UnresolvedCoupling::subcycle() {
       world_.setExternalForce(i, F, T);
     }
     world_.step(dt);
-    if (P.size() != original.size()) original = dem::indicesIn(id0, P);
+    original.follow(P);
   }
   // What each stone received beyond what the fluid gave (lifts at the step's start, implicit drag).
   balance_ = ExchangeBalance{Eigen::Vector3d::Zero(), Eigen::Vector3d::Zero(), Eigen::Vector3d::Zero(),

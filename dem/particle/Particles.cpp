@@ -35,15 +35,20 @@ void Particles::eraseMarked(const std::vector<char>& remove) {
   });
 }
 
-std::vector<std::size_t> indicesIn(const std::vector<std::int64_t>& before, const Particles& now) {
-  std::vector<std::size_t> index(now.size());
+IndexAtStart::IndexAtStart(const Particles& start) : ids_(start.id), index_(start.size()) {
+  for (std::size_t k = 0; k < index_.size(); ++k) index_[k] = k;
+}
+
+bool IndexAtStart::follow(const Particles& now) {
+  if (now.size() == index_.size()) return false;
+  index_.resize(now.size());
   std::size_t k = 0;
   for (std::size_t i = 0; i < now.size(); ++i) {
-    while (k < before.size() && before[k] != now.id[i]) ++k;
-    if (k == before.size()) throw std::logic_error("indicesIn: stone " + std::to_string(now.id[i]) + " is not in the earlier list");
-    index[i] = k++;
+    while (k < ids_.size() && ids_[k] != now.id[i]) ++k;
+    if (k == ids_.size()) throw std::logic_error("IndexAtStart: stone " + std::to_string(now.id[i]) + " was not there at the start");
+    index_[i] = k++;
   }
-  return index;
+  return true;
 }
 
 }  // namespace ballast::dem

@@ -53,8 +53,19 @@ struct Particles {
   void eraseMarked(const std::vector<char>& remove);
 };
 
-// For each stone of `now`, its index in an earlier list of ids `before` from which eraseMarked
-// removed stones (the order of the others is kept, so one forward scan finds them).
-std::vector<std::size_t> indicesIn(const std::vector<std::int64_t>& before, const Particles& now);
+// Each stone's index at the start of a coupling step, followed by id across the removals of its
+// DEM sub-steps (eraseMarked keeps the order of the stones left, so one forward scan finds them):
+// loads computed per stone at the step's start stay with their stones.
+class IndexAtStart {
+ public:
+  explicit IndexAtStart(const Particles& start);
+  // After a sub-step: re-reads the indices if stones were removed; says whether they were.
+  bool follow(const Particles& now);
+  std::size_t operator[](std::size_t i) const { return index_[i]; }
+
+ private:
+  std::vector<std::int64_t> ids_;  // at the start
+  std::vector<std::size_t> index_;  // current index -> index at the start
+};
 
 }  // namespace ballast::dem

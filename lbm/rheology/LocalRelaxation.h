@@ -19,7 +19,7 @@
 
 #include "lbm/rheology/NewtonianViscosity.h"
 #include "lbm/rheology/PowerLawViscosity.h"
-#include "lbm/turbulence/RansEddyViscosity.h"
+#include "lbm/turbulence/ObservedEddyViscosity.h"
 #include "lbm/turbulence/Smagorinsky.h"
 
 namespace ballast::lbm {

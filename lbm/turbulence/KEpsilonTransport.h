@@ -13,7 +13,7 @@
 //     Guide's dispersed turbulence model, without particle source terms): a face carries the mean
 //     of its cells' e and their mean superficial velocity e u; e is held over the step. The fluxes
 //     conserve the sum of e k over the cells (tests/lbm/turbulence/test_k_epsilon_porous.cpp).
-//   - Inputs are what the kernel recorded in the last collision (RansEddyViscosity::observe):
+//   - Inputs are what the kernel recorded in the last collision (ObservedEddyViscosity::observe):
 //     velocity, shear rate sqrt(2 S:S) (P_k = nu_t gammaDot^2) and the molecular (power-law) viscosity.
 //   - Boundaries: inlet cells carry k_in = 3/2 (I U)^2, eps_in = C_mu^(3/4) k_in^(3/2) / l; outlet and
 //     periodic or a neighbouring block: ghost copies (lbm/grid/Halo.h). Walls, standard model: zero flux of k, the log-law wall
@@ -33,6 +33,7 @@
 #include "lbm/grid/CellFlags.h"
 #include "lbm/grid/Halo.h"
 #include "lbm/grid/PlaneExchange.h"
+#include "lbm/turbulence/EddyViscosityField.h"
 #include "lbm/turbulence/KEpsilon.h"
 
 namespace ballast::lbm {
@@ -53,7 +54,7 @@ struct RansStatistics {
   long wallCells = 0;        // how many there are in this block
 };
 
-class KEpsilonTransport {
+class KEpsilonTransport final : public EddyViscosityField {
  public:
   // c, w: the velocity set's directions and weights (WallLink::q indexes them).
   KEpsilonTransport(const Block& b, const BoundaryLinks& links, const int (*c)[3], const double* w, const Geometry& g,
@@ -69,18 +70,18 @@ class KEpsilonTransport {
   void setVoidFraction(const double* eps) { voidFraction_ = eps; }
 
   // Uniform k, eps from the inlet intensity and length scale at the velocity u (lattice units).
-  void initialize(double u);
+  void initialize(double u) override;
   // The inflow's k and eps follow the mean inlet velocity.
-  void setInletVelocity(double u);
+  void setInletVelocity(double u) override;
   // One lattice step: transport k and eps with the flow the kernel recorded, then nu_t and the
   // wall slip velocities for the next step. flags: the current cell types (moving stones).
-  void update(const CellFlags& flags, PlaneExchange& halo);
+  void update(const CellFlags& flags, PlaneExchange& halo) override;
 
   // Fields (cell index as Block::index) the kernel reads (nu_t) and writes (the rest).
-  const double* eddyViscosity() const { return nuT_.data(); }
-  double* velocity(int a) { return u_[a].data(); }
-  double* shearRate() { return g_.data(); }
-  double* nuMolecular() { return nuMol_.data(); }
+  const double* eddyViscosity() const override { return nuT_.data(); }
+  double* velocity(int a) override { return u_[a].data(); }
+  double* shearRate() override { return g_.data(); }
+  double* nuMolecular() override { return nuMol_.data(); }
   const std::vector<double>& k() const { return k_; }
   const std::vector<double>& epsilon() const { return eps_; }
   const std::vector<double>& nuT() const { return nuT_; }
@@ -88,12 +89,12 @@ class KEpsilonTransport {
   // Wall velocity (lattice units) of each wall link, in the order of BoundaryLinks::wall; null
   // unless the standard model's wall function is on: its links are then halfway bounce-back
   // (WallScheme::Staircase) whatever the scene's wall scheme (wallScheme()).
-  const std::array<double, 3>* linkWallVelocity() const {
+  const std::array<double, 3>* linkWallVelocity() const override {
     static_assert(sizeof(std::array<double, 3>) == 3 * sizeof(double));
     return settings_.model == RansModel::KEpsilon ? reinterpret_cast<const std::array<double, 3>*>(linkSlip_.data())
                                                   : nullptr;
   }
-  WallScheme wallScheme(WallScheme requested) const {
+  WallScheme wallScheme(WallScheme requested) const override {
     return settings_.model == RansModel::KEpsilon ? WallScheme::Staircase : requested;
   }
   const RansStatistics& statistics() const { return stats_; }
@@ -101,7 +102,7 @@ class KEpsilonTransport {
 
   // Checkpoint state: k, eps, nu_t, the wall slip and wall viscosity the next step uses (the
   // recorded flow is rewritten by the next collision before it is read).
-  std::vector<std::vector<double>*> state() { return {&k_, &eps_, &nuT_, &linkSlip_, &nuWall_}; }
+  std::vector<std::vector<double>*> state() override { return {&k_, &eps_, &nuT_, &linkSlip_, &nuWall_}; }
 
  private:
   struct WallCell {

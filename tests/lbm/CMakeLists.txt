@@ -10,7 +10,8 @@ ballast_test(lbm_tests LABEL unit LIBS ballast_lbm SOURCES
   kernel/test_stream_collide.cpp
   grid/test_in_place_streaming.cpp
   turbulence/test_k_epsilon.cpp
-  turbulence/test_k_epsilon_porous.cpp)
+  turbulence/test_k_epsilon_porous.cpp
+  turbulence/test_wale.cpp)
 # Compiled as the kernels are (lbm/CMakeLists.txt), so the test sees the vectorised loop.
 set_source_files_properties(kernel/test_stream_collide.cpp PROPERTIES COMPILE_OPTIONS "${BALLAST_KERNEL_FLAGS}")
 

@@ -13,14 +13,23 @@
 using namespace ballast::lbm;
 
 TEST(TaylorGreen1600Validation, Smagorinsky64StableAndDissipationPeak) {
-  FluidModel m;
-  m.collision = CollisionKind::Regularized;
-  m.les = true;
-  m.smagorinsky = 0.1;
-  const auto r = tgv::run(m, 64, 0.1, 1600.0, 20.0, 0.1);
+  const auto r = tgv::run(tgv::lesModel(LesModel::Smagorinsky, 0.1), 64, 0.1, 1600.0, 20.0, 0.1);
   ASSERT_FALSE(r.instability.has_value()) << r.instability->quantity << " " << r.instability->value;
   std::printf("TGV1600 64^3 Cs=0.1 regularized: dissipation peak %.5f at t* = %.2f (DNS 0.0127 at ~9), E_k(20) = %.5f\n",
               r.peak, r.tPeak, r.ek.back());
+  EXPECT_NEAR(r.peak, 0.0127, 0.15 * 0.0127);
+  EXPECT_NEAR(r.tPeak, 9.0, 1.5);
+}
+
+// The same vortex with the WALE closure (lbm/turbulence/WaleClosure.h) at Fluent's Cw = 0.325:
+// the DNS peak within the same 15 % band. The transition of the TGV is the test of a closure that
+// must switch itself on where the flow turns turbulent (its initial field is two-dimensional
+// vortices, where WALE's S^d is not zero).
+TEST(TaylorGreen1600Validation, Wale64StableAndDissipationPeak) {
+  const auto r = tgv::run(tgv::lesModel(LesModel::Wale, kWaleConstant), 64, 0.1, 1600.0, 20.0, 0.1);
+  ASSERT_FALSE(r.instability.has_value()) << r.instability->quantity << " " << r.instability->value;
+  std::printf("TGV1600 64^3 WALE Cw=%.3g regularized: dissipation peak %.5f at t* = %.2f (DNS 0.0127 at ~9), E_k(20) = %.5f\n",
+              kWaleConstant, r.peak, r.tPeak, r.ek.back());
   EXPECT_NEAR(r.peak, 0.0127, 0.15 * 0.0127);
   EXPECT_NEAR(r.tPeak, 9.0, 1.5);
 }

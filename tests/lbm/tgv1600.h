@@ -1,5 +1,5 @@
 #pragma once
-// Classical 3D Taylor-Green vortex at Re = 1600 with Smagorinsky LES, shared by the CI test
+// Classical 3D Taylor-Green vortex at Re = 1600 with LES (Smagorinsky or WALE), shared by the CI test
 // (test_tgv1600.cpp, 32^3), the validation test (test_tgv1600_validation.cpp, 64^3) and the
 // driver (validation_main.cpp, cases/validation/tgv1600.sh, 128^3).
 // Initial state (Brachet et al. 1983; 1st International Workshop on High-Order CFD Methods, C3.3):
@@ -17,6 +17,16 @@
 #include "lbm/geometry/Box.h"
 
 namespace ballast::lbm::tgv {
+
+// The regularized operator with an LES closure, as every run of this vortex uses.
+inline FluidModel lesModel(LesModel closure, double constant) {
+  FluidModel m;
+  m.collision = CollisionKind::Regularized;
+  m.les = true;
+  m.lesModel = closure;
+  (closure == LesModel::Wale ? m.wale : m.smagorinsky) = constant;
+  return m;
+}
 
 struct Result {
   std::vector<double> t, ek;  // convective time, kinetic energy / U^2

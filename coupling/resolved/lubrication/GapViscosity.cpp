@@ -39,6 +39,8 @@ void GapViscosity::gather(const std::vector<Eigen::Vector3d>& midpoints, double 
   std::sort(keys_.begin(), keys_.end());
   keys_.erase(std::unique(keys_.begin(), keys_.end()), keys_.end());
   values_.assign(2 * keys_.size(), 0.0);  // a block that does not hold a cell adds 0
+  // For a cell another block holds, cell() reads values_ itself: keys_ already lists it and its
+  // value is still the 0 just assigned, so this block adds 0 for it, as it should.
   for (std::size_t k = 0; k < keys_.size(); ++k) {
     const Cell c = cell(int((keys_[k] & kMask) - kBias), int((keys_[k] >> 21 & kMask) - kBias), int((keys_[k] >> 42) - kBias));
     values_[2 * k] = c.kind, values_[2 * k + 1] = c.nu;

@@ -77,6 +77,22 @@ TEST(Derived, TauTooCloseToHalfIsRefusedForTheOperator) {
   EXPECT_NE(e.find("turn les.enabled = true"), std::string::npos) << e;
 }
 
+// WALE vanishes in pure shear, so the map's LES margin (mapped with Smagorinsky) does not hold for
+// it: the same bgk scene that passes with Smagorinsky LES is refused with WALE, and the remedy
+// names the closure; the WALE constant is read, the Smagorinsky one is then an unknown key.
+TEST(Derived, WaleIsJudgedWithoutAnEddyViscosity) {
+  EXPECT_EQ(refusal(kPipe, {"lattice.collision=bgk"}), "");
+  const auto e = refusal(kPipe, {"lattice.collision=bgk", "les.model=wale"});
+  EXPECT_NE(e.find("of lattice.collision = \"bgk\" without an eddy viscosity"), std::string::npos) << e;
+  EXPECT_NE(e.find("use les.model = \"smagorinsky\""), std::string::npos) << e;
+  const Derived d = deriveFrom(kPipe, {"les.model=wale", "les.wale_constant=0.5", "lattice.stability_limit=warn"});
+  EXPECT_EQ(d.model.lesModel, ballast::lbm::LesModel::Wale);
+  EXPECT_EQ(d.model.wale, 0.5);
+  EXPECT_NE(refusal(kPipe, {"les.model=wale", "les.smagorinsky_constant=0.1", "lattice.stability_limit=warn"})
+                .find("les.smagorinsky_constant"),
+            std::string::npos);
+}
+
 // lattice.stability_limit = "warn" (for stability maps, docs/stability.md): the same scene the
 // test above refuses is derived, and the refusal's text becomes a warning, so nothing is lost.
 TEST(Derived, StabilityLimitWarnRunsBelowTheLimitWithTheRefusalAsWarning) {

@@ -28,20 +28,28 @@ TEST(Removal, StoneCrossingOutletIsRemovedAndLogged) {
   EXPECT_DOUBLE_EQ(w.removal().residualMassFraction(), small / (small + large));
 }
 
-// The couplings follow stones across a removal by id (indicesIn): three stones, the middle one
-// thrown out of the outlet; the two left map back to indices 0 and 2 of the list before, and a
-// list that lacks a stone is refused.
-TEST(Removal, IndicesInFollowsTheStonesLeftByTheirIds) {
+// The couplings follow stones across a removal by id (IndexAtStart): three stones, the middle one
+// thrown out of the outlet; the two left map back to indices 0 and 2 of the start, and a stone
+// that was not there at the start is refused.
+TEST(Removal, IndexAtStartFollowsTheStonesLeftByTheirIds) {
   World w = makeWorld();
   w.setOutletHeight(0.5);
   w.addStone({0.015, {0, 0, 0.1}, {0, 0, 0}, {}, kBallast});
   w.addStone({0.02, {0.2, 0, 0.45}, {0, 0, 2.0}, {}, kBallast});
   w.addStone({0.015, {-0.2, 0, 0.1}, {0, 0, 0}, {}, kBallast});
-  const std::vector<std::int64_t> before(w.particles().id.begin(), w.particles().id.end());
+  IndexAtStart index(w.particles());
+  EXPECT_FALSE(index.follow(w.particles()));
+  EXPECT_EQ(index[1], 1u);
   while (w.time_s() < 0.1) w.step(1e-4);
   ASSERT_EQ(w.particles().size(), 2u);
-  EXPECT_EQ(indicesIn(before, w.particles()), (std::vector<std::size_t>{0, 2}));
-  EXPECT_THROW(indicesIn({before[0]}, w.particles()), std::logic_error);
+  EXPECT_TRUE(index.follow(w.particles()));
+  EXPECT_EQ(index[0], 0u);
+  EXPECT_EQ(index[1], 2u);
+  Particles one = w.particles();
+  one.id[1] = 99;  // a stone the start did not have
+  IndexAtStart fresh(w.particles());
+  one.eraseMarked({1, 0});
+  EXPECT_THROW(fresh.follow(one), std::logic_error);
 }
 
 // Two head-on impacts of the same pair separated in time count two started contacts; a stone

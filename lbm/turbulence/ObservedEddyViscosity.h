@@ -1,13 +1,14 @@
 #pragma once
-// The k-epsilon eddy viscosity as a turbulence policy of LocalRelaxation: nu_t is a per-cell field
-// that the transport (lbm/turbulence/KEpsilonTransport.h) computed after the last step, added to
-// the (power-law) viscosity inside the same local relaxation. In return the kernel records each
-// cell's interstitial velocity, shear rate and molecular viscosity, which the transport reads.
+// A per-cell eddy viscosity as a turbulence policy of LocalRelaxation: nu_t is the field that an
+// EddyViscosityField (lbm/turbulence/EddyViscosityField.h: the k-epsilon transport, or the WALE
+// closure) computed after the last step, added to the (power-law) viscosity inside the same local
+// relaxation. In return the kernel records each cell's interstitial velocity, shear rate and
+// molecular viscosity, which that field reads.
 #include <cstddef>
 
 namespace ballast::lbm {
 
-struct RansEddyViscosity {
+struct ObservedEddyViscosity {
   static constexpr bool shearDependent = false;
   static constexpr bool observesFlow = true;
   const double* nuT = nullptr;        // per cell, lattice units
