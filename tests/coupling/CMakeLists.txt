@@ -19,6 +19,7 @@ add_dependencies(coupling_tests ballast)
 # The resolved route (coupling/resolved/): its own executable, so the slower sphere tests build
 # and run apart from the scene and output tests.
 ballast_test(resolved_tests LABEL unit LIBS ballast_coupling SOURCES
+  resolved/test_resolved_coupling.cpp
   resolved/test_lubrication.cpp
   resolved/test_sphere_mapping.cpp
   resolved/test_drag_convergence.cpp

@@ -6,6 +6,7 @@
 #include <cstdio>
 #include <limits>
 
+#include "../RemovedStone.h"
 #include "UnresolvedBox.h"
 
 using namespace ballast;
@@ -106,4 +107,34 @@ TEST(UnresolvedCoupling, MomentumBalanceHoldsWithTurbulentDispersion) {
   s.coupling->step();
   ASSERT_GT(s.coupling->localFluid()[0].k_m2_s2, 0.0);
   expectMomentumBalance(s, rhoF, dx, dt);
+}
+
+// Stones that leave at the outlet during the DEM sub-steps (UnresolvedCoupling::subcycle, followed
+// by id with dem::IndexAtStart): the stones after the one removed keep their own loads. Three far
+// apart stones of different sizes; the middle one starts just below the outlet, moving up, and
+// leaves in the first sub-steps. Up to that point both runs are the same arithmetic, and the
+// third stone touches nothing, so its state after the step must equal, bit for bit, the state of
+// a run without an outlet. Before the fix (2026-12-20) it got the middle stone's load.
+TEST(UnresolvedCoupling, StonesAfterOneRemovedInTheSubStepsKeepTheirLoads) {
+  const double dx = 0.015, dt = 1e-3, rhoF = 1100.0, outlet = 12.0 * dx;
+  std::vector<dem::StoneSpec> stones(3);
+  const Eigen::Vector3d at[3] = {{4.0 * dx, 4.0 * dx, 4.0 * dx}, {9.0 * dx, 9.0 * dx, outlet - 1e-4}, {14.0 * dx, 14.0 * dx, 5.0 * dx}};
+  for (int k = 0; k < 3; ++k) {
+    stones[k].radius_m = 0.5 * dx * (1.0 + k);
+    stones[k].position_m = at[k];
+    stones[k].velocity_m_s = Eigen::Vector3d(0.0, 0.0, k == 1 ? 0.5 : -0.05 * (1 + k));
+  }
+  const Eigen::Vector3d g(0.0, 0.0, -9.81);
+  auto run = [&](bool withOutlet) {
+    auto s = makeBox({18, 18, 22}, {true, true, true}, false, dx, dt, rhoF, 0.05, 2650.0, g, stones, UnresolvedParams{});
+    if (withOutlet) s.world->setOutletHeight(outlet);
+    s.coupling->step();
+    return s;
+  };
+  const auto removed = run(true), kept = run(false);
+  ASSERT_GT(removed.coupling->subcycles(), 1);
+  test::expectOthersAsIfKept(removed.world->particles(), kept.world->particles());
+  const dem::Particles& b = kept.world->particles();
+  // The loads differ between the stones (else the test could not tell them apart).
+  EXPECT_GT(std::abs(b.velocity[2][2] - b.velocity[1][2]), 1e-3);
 }
