@@ -222,7 +222,10 @@ int cli(int argc, char** argv, const Ranks& ranks) {
   drag->add_option("--max-steps", dragBase.maxSteps, "stop a case after N steps (default 200000)")->check(CLI::PositiveNumber);
   drag->add_option("--max-velocity", dragBase.maxVelocity, "lattice inlet speed cap U (Mach sqrt(3) U; default 0.08)")
       ->check(CLI::Range(0.001, 0.2));
-  drag->add_flag("--les", dragBase.les, "Smagorinsky closure (Re ~ 1000)");
+  drag->add_flag("--les", dragBase.les, "LES closure (Re ~ 1000): Smagorinsky, or --les-model wale");
+  drag->add_option("--les-model", dragBase.lesModel, "with --les: smagorinsky (default) or wale")
+      ->transform(CLI::CheckedTransformer(std::map<std::string, lbm::LesModel>{
+          {"smagorinsky", lbm::LesModel::Smagorinsky}, {"wale", lbm::LesModel::Wale}}, CLI::ignore_case));
   drag->add_flag("--absorbing-outlet", dragBase.absorbingOutlet, "outlet that lets plane pressure waves out instead of reflecting them");
   drag->add_flag("--simple", dragSimple, "simple bounce-back instead of Bouzidi");
   drag->add_option("--trt-magic", dragBase.trtMagic, "TRT's Lambda = (tau+ - 1/2)(tau- - 1/2) (default 3/16)")

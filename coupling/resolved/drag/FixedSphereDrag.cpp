@@ -58,7 +58,7 @@ DragLattice dragLattice(const DragCase& c) {
     m.nuMax = 1.0;
     m.nu = std::clamp(m.powerLawK * std::pow(l.U / D, c.n - 1.0), m.nuMin, m.nuMax);
   }
-  m.les = c.les;
+  m.les = c.les, m.lesModel = c.lesModel;
   m.absorbingOutlet = c.absorbingOutlet;
   m.collision = c.collision;
   m.trtMagic = c.trtMagic;

@@ -26,7 +26,8 @@ struct DragCase {
                                   // the asymmetry an exactly symmetric box leaves to round-off
   double maxVelocity = 0.08;      // lattice inlet speed cap (Mach 0.14)
   double targetNu = 0.1;          // preferred lattice viscosity (sets U at low Re)
-  bool les = false;               // Smagorinsky (needed at Re ~ 1000)
+  bool les = false;               // an LES closure (needed at Re ~ 1000)
+  lbm::LesModel lesModel = lbm::LesModel::Smagorinsky;  // its model (Cs 0.17, or WALE Cw 0.325)
   bool absorbingOutlet = false;   // the outlet lets plane pressure waves out (lbm/boundary/PressureOutlet.h)
   lbm::CollisionKind collision = lbm::CollisionKind::TRT;
   double trtMagic = 3.0 / 16.0;   // TRT's Lambda = (tau+ - 1/2)(tau- - 1/2)
