@@ -2,7 +2,7 @@
 // (Nicoud & Ducros 1999, Flow Turb. Combust. 62:183-200):
 //   - pure shear gives S^d = 0, so nu_t = 0 exactly (Sec. 3);
 //   - for an axisymmetric strain g = diag(a, -a/2, -a/2) and for a solid-body rotation the
-//     operator has closed forms (derived below, by hand from Eq. 13);
+//     operator has closed forms (derived below, by hand from their Eq. 13);
 //   - near a no-slip wall nu_t = O(y^3) (Sec. 3, the property the model is named for);
 //   - the gradient of a linear velocity field is exact, by central and by one-sided differences;
 //   - Hagen-Poiseuille flow is pure shear: with WALE the pipe keeps the molecular viscosity and
