@@ -21,7 +21,6 @@ int axisSlot(const int c[3]) {
   return -1;
 }
 
-bool flowing(CellType t) { return t == CellType::Fluid || t == CellType::Ghost; }
 }  // namespace
 
 KEpsilonTransport::KEpsilonTransport(const Block& b, const BoundaryLinks& links, const int (*c)[3], const double* wq,

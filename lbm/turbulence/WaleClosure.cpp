@@ -6,10 +6,6 @@
 
 namespace ballast::lbm {
 
-namespace {
-bool flowing(CellType t) { return t == CellType::Fluid || t == CellType::Ghost; }
-}  // namespace
-
 WaleClosure::WaleClosure(const Block& b, double cw, double nuTMax) : block_(b), cw_(cw), nuTMax_(nuTMax) {
   for (auto& v : u_) v.assign(b.cellCount(), 0.0);
   g_.assign(b.cellCount(), 0.0);
