@@ -283,9 +283,11 @@ class FluidImpl final : public Fluid {
     steps_ = steps;
   }
 
+  // The kernel's traffic; an eddy-viscosity field adds nu_t read and the velocity written, and
+  // for k-epsilon the shear rate and molecular viscosity written (ObservedEddyViscosity::observe).
   double bytesPerCellUpdate() const override {
-    return 2.0 * L::Q * sizeof(T) + 1.0 + (Relaxation::needsState ? 24.0 : 0.0) +
-           (volumeAveraged ? 72.0 : 0.0) + (withEddyField ? 48.0 : 0.0);
+    const double eddy = !eddy_ ? 0.0 : (eddy_->shearRate() ? 48.0 : 32.0);
+    return 2.0 * L::Q * sizeof(T) + 1.0 + (Relaxation::needsState ? 24.0 : 0.0) + (volumeAveraged ? 72.0 : 0.0) + eddy;
   }
 
   // The per-cell state besides the populations, in checkpoint order (empty vectors when unused).

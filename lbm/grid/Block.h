@@ -36,6 +36,13 @@ struct Block {
   std::ptrdiff_t offset(const int c[3]) const {
     return c[0] + std::ptrdiff_t(c[1]) * sx() + std::ptrdiff_t(c[2]) * sx() * sy();
   }
+  // The six face neighbours, in the order -x, +x, -y, +y, -z, +z, and their index offsets.
+  static constexpr int axisSteps[6][3] = {{-1, 0, 0}, {1, 0, 0}, {0, -1, 0}, {0, 1, 0}, {0, 0, -1}, {0, 0, 1}};
+  std::array<std::ptrdiff_t, 6> axisOffsets() const {
+    std::array<std::ptrdiff_t, 6> off{};
+    for (int s = 0; s < 6; ++s) off[std::size_t(s)] = offset(axisSteps[s]);
+    return off;
+  }
   bool isInterior(int x, int y, int z) const {
     return x >= 0 && y >= 0 && z >= 0 && x < size[0] && y < size[1] && z < size[2];
   }

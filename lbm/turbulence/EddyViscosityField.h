@@ -25,8 +25,8 @@ class EddyViscosityField {
   // Per cell (index as Block::index): nu_t, read by the kernel; the flow, written by it.
   virtual const double* eddyViscosity() const = 0;
   virtual double* velocity(int a) = 0;   // interstitial velocity
-  virtual double* shearRate() = 0;       // sqrt(2 S:S)
-  virtual double* nuMolecular() = 0;     // apparent viscosity without nu_t
+  virtual double* shearRate() = 0;       // sqrt(2 S:S); null where the field does not need it
+  virtual double* nuMolecular() = 0;     // apparent viscosity without nu_t; null with shearRate()
 
   // Wall velocity per wall link (null: the walls are at rest) and the scheme the walls then use.
   virtual const std::array<double, 3>* linkWallVelocity() const { return nullptr; }

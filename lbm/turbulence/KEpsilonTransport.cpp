@@ -13,11 +13,10 @@ namespace ballast::lbm {
 namespace {
 constexpr double kFloor = 1e-14, epsFloor = 1e-20;
 constexpr int maxSubSteps = 1000;
-constexpr int axisStep[6][3] = {{-1, 0, 0}, {1, 0, 0}, {0, -1, 0}, {0, 1, 0}, {0, 0, -1}, {0, 0, 1}};
 
 int axisSlot(const int c[3]) {
   for (int s = 0; s < 6; ++s)
-    if (c[0] == axisStep[s][0] && c[1] == axisStep[s][1] && c[2] == axisStep[s][2]) return s;
+    if (c[0] == Block::axisSteps[s][0] && c[1] == Block::axisSteps[s][1] && c[2] == Block::axisSteps[s][2]) return s;
   return -1;
 }
 
@@ -101,8 +100,7 @@ void KEpsilonTransport::fillGhosts(PlaneExchange& halo) {
 double KEpsilonTransport::maxCoefficient(const CellFlags& flags) const {
   const double sigma = std::min(settings_.c.sigmaK, settings_.c.sigmaEps);
   const Block& b = block_;
-  std::ptrdiff_t off[6];
-  for (int s = 0; s < 6; ++s) off[s] = b.offset(axisStep[s]);
+  const std::array<std::ptrdiff_t, 6> off = b.axisOffsets();
   double most = 0.0;
 #pragma omp parallel for collapse(2) reduction(max : most) schedule(static)
   for (int z = 0; z < b.size[2]; ++z)
@@ -153,8 +151,7 @@ void KEpsilonTransport::subStep(const CellFlags& flags, double dt) {
   const KEpsilonConstants& c = settings_.c;
   const bool lowRe = settings_.model == RansModel::LamBremhorst;
   const Block& b = block_;
-  std::ptrdiff_t off[6];
-  for (int s = 0; s < 6; ++s) off[s] = b.offset(axisStep[s]);
+  const std::array<std::ptrdiff_t, 6> off = b.axisOffsets();
 #pragma omp parallel for collapse(2) schedule(static)
   for (int z = 0; z < b.size[2]; ++z)
     for (int y = 0; y < b.size[1]; ++y)

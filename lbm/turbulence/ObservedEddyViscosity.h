@@ -2,8 +2,8 @@
 // A per-cell eddy viscosity as a turbulence policy of LocalRelaxation: nu_t is the field that an
 // EddyViscosityField (lbm/turbulence/EddyViscosityField.h: the k-epsilon transport, or the WALE
 // closure) computed after the last step, added to the (power-law) viscosity inside the same local
-// relaxation. In return the kernel records each cell's interstitial velocity, shear rate and
-// molecular viscosity, which that field reads.
+// relaxation. In return the kernel records each cell's interstitial velocity, and its shear rate
+// and molecular viscosity where the field asks for them (k-epsilon does, WALE does not: null).
 #include <cstddef>
 
 namespace ballast::lbm {
@@ -13,8 +13,8 @@ struct ObservedEddyViscosity {
   static constexpr bool observesFlow = true;
   const double* nuT = nullptr;        // per cell, lattice units
   double* velocity[3] = {nullptr, nullptr, nullptr};
-  double* shearRate = nullptr;        // sqrt(2 S:S)
-  double* nuMolecular = nullptr;      // apparent viscosity without nu_t
+  double* shearRate = nullptr;        // sqrt(2 S:S); null: not recorded
+  double* nuMolecular = nullptr;      // apparent viscosity without nu_t; null together with shearRate
 
   double eddyViscosity(double /*g*/, std::size_t i) const { return nuT[i]; }
   double stressSlope(double /*g*/, std::size_t i) const { return nuT[i]; }
@@ -22,6 +22,7 @@ struct ObservedEddyViscosity {
   // u: the kernel's velocity, invEps: 1 / void fraction (interstitial = u invEps), tau: relaxation.
   void observe(std::size_t i, const double* u, double invEps, double g, double tau) const {
     for (int a = 0; a < 3; ++a) velocity[a][i] = u[a] * invEps;
+    if (!shearRate) return;
     shearRate[i] = g;
     nuMolecular[i] = (tau - 0.5) / 3.0 - nuT[i];
   }

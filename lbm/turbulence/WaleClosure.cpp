@@ -6,10 +6,9 @@
 
 namespace ballast::lbm {
 
-WaleClosure::WaleClosure(const Block& b, double cw, double nuTMax) : block_(b), cw_(cw), nuTMax_(nuTMax) {
+WaleClosure::WaleClosure(const Block& b, double cw, double nuTMax)
+    : block_(b), neighbour_(b.axisOffsets()), cw_(cw), nuTMax_(nuTMax) {
   for (auto& v : u_) v.assign(b.cellCount(), 0.0);
-  g_.assign(b.cellCount(), 0.0);
-  nuMol_.assign(b.cellCount(), 0.0);
   nuT_.assign(b.cellCount(), 0.0);
 }
 
@@ -17,13 +16,9 @@ WaleClosure::WaleClosure(const Block& b, double cw, double nuTMax) : block_(b), 
 void WaleClosure::initialize(double /*u*/) { std::fill(nuT_.begin(), nuT_.end(), 0.0); }
 
 void WaleClosure::gradient(const CellFlags& flags, std::size_t i, double (&g)[3][3]) const {
-  int unit[3] = {0, 0, 0};
   for (int j = 0; j < 3; ++j) {
-    unit[j] = 1;
-    const std::size_t up = std::size_t(std::ptrdiff_t(i) + block_.offset(unit));
-    unit[j] = -1;
-    const std::size_t down = std::size_t(std::ptrdiff_t(i) + block_.offset(unit));
-    unit[j] = 0;
+    const std::size_t down = std::size_t(std::ptrdiff_t(i) + neighbour_[std::size_t(2 * j)]);
+    const std::size_t up = std::size_t(std::ptrdiff_t(i) + neighbour_[std::size_t(2 * j + 1)]);
     const bool hasUp = flowing(flags[up]), hasDown = flowing(flags[down]);
     const std::size_t hi = hasUp ? up : i, lo = hasDown ? down : i;
     const double span = double(hasUp) + double(hasDown);

@@ -4,6 +4,8 @@
 // differences over the neighbouring fluid cells (one-sided beside a wall, a stone, an inlet or an
 // outlet; ghosts filled from the neighbouring blocks first), then nu_t for the next step.
 // Lattice units. The eddy viscosity lags the flow by one step, as the k-epsilon one does.
+#include <array>
+#include <cstddef>
 #include <vector>
 
 #include "lbm/grid/Block.h"
@@ -23,8 +25,9 @@ class WaleClosure final : public EddyViscosityField {
 
   const double* eddyViscosity() const override { return nuT_.data(); }
   double* velocity(int a) override { return u_[a].data(); }
-  double* shearRate() override { return g_.data(); }
-  double* nuMolecular() override { return nuMol_.data(); }
+  // WALE needs only the velocity: the kernel records no shear rate or viscosity for it.
+  double* shearRate() override { return nullptr; }
+  double* nuMolecular() override { return nullptr; }
   // nu_t: the next step's collision reads it before the next update writes it.
   std::vector<std::vector<double>*> state() override { return {&nuT_}; }
 
@@ -33,8 +36,9 @@ class WaleClosure final : public EddyViscosityField {
 
  private:
   Block block_;
+  std::array<std::ptrdiff_t, 6> neighbour_;  // index offsets of the face neighbours (Block::axisSteps)
   double cw_, nuTMax_;
-  std::vector<double> u_[3], g_, nuMol_, nuT_;
+  std::vector<double> u_[3], nuT_;
   HaloBuffers haloBuffers_;
 };
 
