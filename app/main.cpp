@@ -20,6 +20,7 @@
 
 #include "coupling/output/AtomicFile.h"
 #include "coupling/resolved/drag/FixedSphereDrag.h"
+#include "coupling/run/BuildInfo.h"
 #include "coupling/run/Simulation.h"
 #include "coupling/run/Sweep.h"
 #include "coupling/scene/CaseReader.h"
@@ -186,6 +187,8 @@ void warnIfDragLatticeDiverges(const coupling::DragCase& c) {
 
 int cli(int argc, char** argv, const Ranks& ranks) {
   CLI::App app{"ballast: pick-up velocity of coarse ballast in vertical slurry pipes (LBM + DEM)"};
+  const coupling::BuildInfo build = coupling::buildInfo();
+  app.set_version_flag("--version", std::string("ballast ") + build.commit + " (" + build.buildType + ", " + build.compiler + ")");
   app.require_subcommand(1);
   std::string casePath, outDir = "out", restartDir;
   std::vector<std::string> overrides;

@@ -30,6 +30,15 @@ add_library(ballast_coupling STATIC
   unresolved/mapping/SphereCellOverlap.cpp
   unresolved/mapping/VoidFraction.cpp
   unresolved/UnresolvedCoupling.cpp)
+# Which build produced a result (coupling/run/BuildInfo.h): generated at every build, rewritten only
+# when the commit changes.
+set(build_info ${CMAKE_CURRENT_BINARY_DIR}/BuildInfo.cpp)
+add_custom_target(ballast_build_info
+  COMMAND ${CMAKE_COMMAND} -DSRC=${PROJECT_SOURCE_DIR} -DOUT=${build_info} -DBUILD_TYPE=${CMAKE_BUILD_TYPE}
+          "-DCOMPILER=${CMAKE_CXX_COMPILER_ID} ${CMAKE_CXX_COMPILER_VERSION}" -P ${PROJECT_SOURCE_DIR}/tools/cmake/BuildInfo.cmake
+  BYPRODUCTS ${build_info} VERBATIM)
+target_sources(ballast_coupling PRIVATE ${build_info})
+add_dependencies(ballast_coupling ballast_build_info)
 target_include_directories(ballast_coupling PUBLIC ${PROJECT_SOURCE_DIR} ${HDF5_INCLUDE_DIRS})
 target_link_libraries(ballast_coupling PUBLIC ballast_lbm ballast_dem tomlplusplus::tomlplusplus Eigen3::Eigen nlohmann_json::nlohmann_json
   VTK::IOXML ${HDF5_LIBRARIES})

@@ -17,6 +17,7 @@
 #include "coupling/output/Checkpoint.h"
 #include "coupling/output/PieceSummary.h"
 #include "coupling/output/StoneForceArrays.h"
+#include "coupling/run/BuildInfo.h"
 #include "dem/io/ParticleVtk.h"
 #include "lbm/Health.h"
 #include "lbm/io/FluidVtk.h"
@@ -354,6 +355,8 @@ void Simulation::writeSummary(const RunResult& r) {
   json j;
   j["scene"] = scene_.name;
   j["status"] = r.status;
+  const BuildInfo build = buildInfo();
+  j["build"] = {{"commit", build.commit}, {"build_type", build.buildType}, {"compiler", build.compiler}};
   if (!r.message.empty()) j["message"] = r.message;
   j["inputs"] = tomlToJson(scene_.resolvedToml);
   j["derived"] = {{"model", d.model.describe()},
