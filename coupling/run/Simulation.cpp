@@ -422,14 +422,35 @@ void Simulation::writeSummary(const RunResult& r) {
   writeTextAtomically(options_.out / "summary.json", j.dump(2) + "\n");
 }
 
-// The pick-up events of the series so far (coupling/analysis/PickUp.h); null where not reached.
-nlohmann::json Simulation::pickUpJson() const {
+// The columns of the series so far that the pick-up rules read (coupling/analysis/PickUp.h).
+StoneSeries Simulation::stoneSeries() const {
   StoneSeries s;
   s.time_s = series_.column("time_s");
   s.inlet_m_s = series_.column("inlet_velocity_m_s");
   s.residualMassFraction = series_.column("residual_mass_fraction");
   s.meanVz_m_s = series_.column("stone_velocity_z_mean_m_s");
   s.lifted = series_.column("stones_lifted");
+  return s;
+}
+
+// analysis.stop_at_pickup: why the run ends now, once the scene's pick-up (one stone: lifted;
+// a group: 80 % of the mass out) is analysis.stop_delay_s behind; empty while it goes on. Every
+// block holds the same series, so all of them stop at the same step.
+std::optional<std::string> Simulation::pickUpStop() const {
+  if (!scene_.stopAtPickUp || !stones_) return std::nullopt;
+  const PickUp p = detectPickUp(stoneSeries());
+  const bool single = scene_.stones.count == 1;  // as tools/report/report.py tells single from group
+  const std::optional<PickUpEvent>& e = single ? p.lifted : p.transported;
+  if (!e || time() < e->time_s + scene_.stopDelay_s - 0.5 * derived_.units.dt) return std::nullopt;
+  char buf[200];
+  std::snprintf(buf, sizeof buf, "stopped at t = %.4g s, %g s after the %s at t = %.4g s (analysis.stop_at_pickup)",
+                time(), scene_.stopDelay_s, single ? "single-stone pick-up" : "group pick-up (80 %% out)", e->time_s);
+  return std::string(buf);
+}
+
+// The pick-up events of the series so far (coupling/analysis/PickUp.h); null where not reached.
+nlohmann::json Simulation::pickUpJson() const {
+  const StoneSeries s = stoneSeries();
   const PickUp p = detectPickUp(s);
   nlohmann::json stages = nlohmann::json::array();
   if (scene_.inlet.kind == lbm::InletLaw::Kind::Staircase)
@@ -503,6 +524,11 @@ RunResult Simulation::run() {
       }
       if (sampled(s)) sample();
       if (framed(s)) writeVtk();
+      if (sampled(s))
+        if (auto why = pickUpStop()) {
+          result.message = *why;
+          break;
+        }
       if (checkpointInterval_ > 0 && s % checkpointInterval_ == 0) writeCheckpoint();
       if (root() && Clock::now() - lastFlush_ > std::chrono::seconds(10)) {
         series_.flush(options_.out / "series.csv");

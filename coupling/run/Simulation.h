@@ -12,6 +12,7 @@
 
 #include <nlohmann/json.hpp>
 
+#include "coupling/analysis/PickUp.h"
 #include "coupling/output/Checkpoint.h"
 #include "coupling/output/SeriesTable.h"
 #include "coupling/run/StoneGroup.h"
@@ -68,6 +69,8 @@ class Simulation {
   void progress(bool final);
   void writeSummary(const RunResult& r);
   nlohmann::json pickUpJson() const;
+  StoneSeries stoneSeries() const;
+  std::optional<std::string> pickUpStop() const;
   std::optional<std::string> stoneInstability(double uMax_m_s) const;
   std::optional<std::string> checkHealth();
   std::string healthMessage(const std::optional<lbm::Instability>& bad, const std::optional<std::string>& stone) const;

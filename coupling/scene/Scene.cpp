@@ -202,6 +202,8 @@ Scene readScene(CaseReader& r) {
       }
     }
     s.pumpMargin = r.number("analysis.pump_margin", closed(0.0, 2.0), 0.2);
+    s.stopAtPickUp = r.boolean("analysis.stop_at_pickup", false);
+    s.stopDelay_s = r.number("analysis.stop_delay_s", closed(0.0, 100.0), 0.2);
   }
   s.output.vtkEvery_s = r.number("output.vtk_every_s", nonNegative(1e6), 0.0);
   s.output.seriesEvery_s = r.number("output.series_every_s", nonNegative(1e6), 0.0);

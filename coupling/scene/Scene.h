@@ -103,6 +103,8 @@ struct Scene {
   double outletPressure_Pa = 0.0;         // outlet.pressure_Pa (relative)
   StoneSettings stones;
   double pumpMargin = 0.2;                // analysis.pump_margin: u_min = (1 + margin) u_pick
+  bool stopAtPickUp = false;              // analysis.stop_at_pickup: end the run after the pick-up
+  double stopDelay_s = 0.2;               // analysis.stop_delay_s: ... this long after it
   CouplingSettings coupling;
   OutputSettings output;
   std::string resolvedToml;               // the case after overrides and defaults
