@@ -126,6 +126,10 @@ int check(const coupling::Scene& s) {
   if (s.stones.enabled) {
     std::printf("stones           %.0f of d = %g m (%.3g cells), rho %g kg/m^3, on a screen at %g m\n", d.stoneCount,
                 s.stones.diameter_m, d.stoneDiameterCells, s.stones.density_kg_m3, s.stones.screenHeight_m);
+    if (s.stopAtPickUp)
+      std::printf("stop             %g s after the %s (analysis.stop_at_pickup): the run time above, to t = %g s, is "
+                  "an upper bound\n", s.stopDelay_s, s.stones.count == 1 ? "single-stone pick-up" : "group pick-up (80 % out)",
+                  s.endTime_s);
     if (s.coupling.resolved) {
       std::printf("coupling         resolved: %s bounce-back with momentum exchange%s\n",
                   s.coupling.bouzidi ? "Bouzidi" : "simple", s.coupling.lubrication ? ", lubrication below one cell" : "");

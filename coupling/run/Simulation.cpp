@@ -444,7 +444,7 @@ std::optional<std::string> Simulation::pickUpStop() const {
   if (!e || time() < e->time_s + scene_.stopDelay_s - 0.5 * derived_.units.dt) return std::nullopt;
   char buf[200];
   std::snprintf(buf, sizeof buf, "stopped at t = %.4g s, %g s after the %s at t = %.4g s (analysis.stop_at_pickup)",
-                time(), scene_.stopDelay_s, single ? "single-stone pick-up" : "group pick-up (80 %% out)", e->time_s);
+                time(), scene_.stopDelay_s, single ? "single-stone pick-up" : "group pick-up (80 % out)", e->time_s);
   return std::string(buf);
 }
 

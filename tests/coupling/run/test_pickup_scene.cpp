@@ -34,31 +34,47 @@ TEST(PickUpScene, DefaultSingleStoneNearThePaper) {
   EXPECT_GT(j["results"]["pickup"]["group_80_percent_out"]["inlet_velocity_m_s"].get<double>(), u);
 }
 
-// analysis.stop_at_pickup ends the run 0.2 s (analysis.stop_delay_s) after the single-stone
-// pick-up. Reference: the same scene run to its end. dt comes from run.end_time_s in both, so the
-// stopped run is the full one cut short: the same pick-up to the last bit (one process, the same
-// thread count), and its last series row is the first one at or after the lift + 0.2 s.
-TEST(PickUpScene, StopAtPickUpCutsTheFullRunShortAfterTheSameLift) {
-  auto runDefault = [](const std::string& name, std::vector<std::string> sets) {
-    const fs::path out = fs::path(::testing::TempDir()) / name;
-    fs::remove_all(out);
-    sets.insert(sets.end(), {"output.vtk_every_s=0", "checkpoint.every_s=0"});
-    Simulation sim(test::sceneFrom("cases/default.toml", sets), RunOptions{out, true, false});
-    const RunResult r = sim.run();
-    EXPECT_EQ(r.exitCode, 0) << r.message;
-    std::ifstream in(out / "summary.json");
-    return std::make_pair(nlohmann::json::parse(in), r.message);
-  };
-  const auto [full, fullMessage] = runDefault("pickup_full", {});
-  const auto [cut, cutMessage] = runDefault("pickup_stopped", {"analysis.stop_at_pickup=true", "analysis.stop_delay_s=0.2"});
-  const auto& lifted = full["results"]["pickup"]["single_stone_lifted"];
-  ASSERT_FALSE(lifted.is_null());
-  EXPECT_EQ(cut["results"]["pickup"]["single_stone_lifted"], lifted);
+// A scene run to its end or stopped by analysis.stop_at_pickup: its summary.json and the run's message.
+std::pair<nlohmann::json, std::string> runScene(const std::string& casePath, const std::string& name,
+                                                std::vector<std::string> sets) {
+  const fs::path out = fs::path(::testing::TempDir()) / name;
+  fs::remove_all(out);
+  sets.insert(sets.end(), {"output.vtk_every_s=0", "checkpoint.every_s=0"});
+  Simulation sim(test::sceneFrom(casePath, sets), RunOptions{out, true, false});
+  const RunResult r = sim.run();
+  EXPECT_EQ(r.exitCode, 0) << r.message;
+  std::ifstream in(out / "summary.json");
+  return {nlohmann::json::parse(in), r.message};
+}
+
+// analysis.stop_at_pickup ends the run analysis.stop_delay_s after the scene's pick-up event.
+// Reference: the same scene run to its end. dt comes from run.end_time_s in both, so the stopped
+// run is the full one cut short: the same events to the last bit (one process, the same thread
+// count), and its last series row is the first one at or after the event + the delay.
+void expectCutShortAfter(const char* event, const std::string& casePath, double seriesEvery_s, double delay_s) {
+  const std::string tag = std::string(event).substr(0, 5);
+  const auto [full, fullMessage] = runScene(casePath, "stop_full_" + tag, {});
+  const auto [cut, cutMessage] = runScene(casePath, "stop_cut_" + tag,
+                                          {"analysis.stop_at_pickup=true", "analysis.stop_delay_s=" + std::to_string(delay_s)});
+  const auto& e = full["results"]["pickup"][event];
+  ASSERT_FALSE(e.is_null()) << event;
+  EXPECT_EQ(cut["results"]["pickup"][event], e);
   EXPECT_EQ(cut["results"]["pickup"]["onset"], full["results"]["pickup"]["onset"]);
-  EXPECT_TRUE(fullMessage.empty());
+  EXPECT_TRUE(fullMessage.empty()) << fullMessage;
   EXPECT_NE(cutMessage.find("analysis.stop_at_pickup"), std::string::npos) << cutMessage;
-  const double tLift = lifted["time_s"].get<double>(), tEnd = cut["results"]["time_s"].get<double>();
-  EXPECT_GE(tEnd, tLift + 0.2 - 1e-9);
-  EXPECT_LT(tEnd, tLift + 0.2 + 0.02 + 1e-9);  // output.series_every_s = 0.02 in cases/default.toml
+  const double tEvent = e["time_s"].get<double>(), tEnd = cut["results"]["time_s"].get<double>();
+  EXPECT_GE(tEnd, tEvent + delay_s - 1e-9);
+  EXPECT_LT(tEnd, tEvent + delay_s + seriesEvery_s + 1e-9);
   EXPECT_LT(cut["results"]["steps_done"].get<double>(), full["results"]["steps_done"].get<double>());
+}
+
+// One stone (stones.count = 1) stops on its lift; output.series_every_s = 0.02 in the case.
+TEST(PickUpScene, StopAtPickUpCutsTheFullRunShortAfterTheSameLift) {
+  expectCutShortAfter("single_stone_lifted", "cases/default.toml", 0.02, 0.2);
+}
+
+// A group stops when 80 % of its mass is out: the six 20 mm stones of the unresolved cross-check
+// (output.series_every_s = 0.01 in the case).
+TEST(PickUpScene, StopAtPickUpCutsAGroupRunShortAfterEightyPercentOut) {
+  expectCutShortAfter("group_80_percent_out", "cases/crosscheck/group_20mm_viscous_unresolved.toml", 0.01, 0.1);
 }
