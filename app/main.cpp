@@ -349,6 +349,7 @@ int cli(int argc, char** argv, const Ranks& ranks) {
       std::printf("done: %s/summary.json, VTK series %s/series.pvd (report: ballast report %s)\n", opt.out.string().c_str(),
                   opt.out.string().c_str(), opt.out.string().c_str());
       if (sim.stones()) std::printf("%s", sim.pickUpReport().c_str());
+      if (!r.message.empty()) std::printf("%s\n", r.message.c_str());  // e.g. analysis.stop_at_pickup
     }
     return r.exitCode;
   } catch (const coupling::CaseError& e) {  // every rank reads the same case: all of them stop here

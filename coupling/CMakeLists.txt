@@ -34,7 +34,7 @@ add_library(ballast_coupling STATIC
 # when the commit changes.
 set(build_info ${CMAKE_CURRENT_BINARY_DIR}/BuildInfo.cpp)
 add_custom_target(ballast_build_info
-  COMMAND ${CMAKE_COMMAND} -DSRC=${PROJECT_SOURCE_DIR} -DOUT=${build_info} -DBUILD_TYPE=${CMAKE_BUILD_TYPE}
+  COMMAND ${CMAKE_COMMAND} -DSRC=${PROJECT_SOURCE_DIR} -DOUT=${build_info} -DBUILD_TYPE=$<CONFIG>
           "-DCOMPILER=${CMAKE_CXX_COMPILER_ID} ${CMAKE_CXX_COMPILER_VERSION}" -P ${PROJECT_SOURCE_DIR}/tools/cmake/BuildInfo.cmake
   BYPRODUCTS ${build_info} VERBATIM)
 target_sources(ballast_coupling PRIVATE ${build_info})

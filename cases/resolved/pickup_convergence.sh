@@ -6,7 +6,7 @@
 # (an unstable run keeps its summary.json and pick-up too). Each run ends 0.2 s after its pick-up
 # (analysis.stop_at_pickup: the same run step for step up to there, so the same pick-up). Writes docs/resolved/pickup_convergence.csv
 # and .png from the run folders.
-# Cost on this 2-core machine: the unresolved twins 5-100 s each; resolved 4-15 min at 8 cells,
+# Cost on this 2-core machine: the unresolved twins 5-100 s each; resolved 1-15 min at 8 cells,
 # 15 min (50 mm) to 1 h (30 mm) at 12, 45 min (50 mm) at 16, about 1 h (75 mm) at 24. Hours in all.
 #   sh cases/resolved/pickup_convergence.sh [OUT]        (default OUT: out/pickup_convergence)
 #   ONLY="d75_n8 d75_n12" sh cases/resolved/pickup_convergence.sh    (a subset; names below)
@@ -43,7 +43,7 @@ echo "$runs" | while read -r name d n end extra; do
     "$exe" run cases/default.toml -q --set domain.height_m=0.3 --set stones.diameter_m="$d" \
       --set run.end_time_s="$end" --set output.vtk_every_s=0 --set analysis.stop_at_pickup=true $sets --out "$r" || [ $? -eq 3 ]  # 3: unstable; its summary.json is kept (a row needs its pick-up)
   else
-    dx=$(python3 -c "print($d / $n)")
+    dx=$(/usr/bin/python3 -c "print($d / $n)")
     "$exe" run cases/resolved/single_30mm_slurry_resolved.toml -q --set stones.diameter_m="$d" \
       --set lattice.dx_m="$dx" --set run.end_time_s="$end" --set output.vtk_every_s=0 --set analysis.stop_at_pickup=true $sets --out "$r" || [ $? -eq 3 ]  # 3: unstable; its summary.json is kept (a row needs its pick-up)
   fi

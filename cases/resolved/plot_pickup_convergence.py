@@ -56,7 +56,10 @@ def rebuild(runs, csv_path):
         rows = {r["run"]: r for r in csv.DictReader(csv_path.open())}
     for s in sorted(runs.glob("*/summary.json")):
         r = row_of(s.parent)
-        if r is not None:
+        if r is None:
+            print(f"{s.parent}: no single-stone pick-up in its summary.json (status "
+                  f'{json.loads(s.read_text())["status"]}): no row; remove the folder to rerun it with a later end time')
+        else:
             rows[r["run"]] = r
     tmp = csv_path.with_suffix(".tmp")
     with tmp.open("w", newline="") as f:
@@ -98,7 +101,8 @@ def plot(csv_path, png, paper):
     ax[1].legend(fontsize=7)
     for a in ax:
         a.grid(alpha=0.3)
-    fig.suptitle("Single stone in the slurry (Eq. 12), Eq. 13 ramp, 0.3 m section of the 300 mm pipe", fontsize=10)
+    fig.suptitle("Single stone in the slurry (Eq. 12), Eq. 13 ramp, 0.3 m section of the 300 mm pipe "
+                 "(30 mm at 16 cells: 0.2 m)", fontsize=10)
     fig.tight_layout()
     tmp = png.with_name(png.stem + ".tmp.png")
     fig.savefig(tmp, dpi=110)

@@ -434,10 +434,9 @@ StoneSeries Simulation::stoneSeries() const {
 }
 
 // analysis.stop_at_pickup: why the run ends now, once the scene's pick-up (one stone: lifted;
-// a group: 80 % of the mass out) is analysis.stop_delay_s behind; empty while it goes on. Every
-// block holds the same series, so all of them stop at the same step.
+// a group: 80 % of the mass out) is analysis.stop_delay_s behind; empty while it goes on.
 std::optional<std::string> Simulation::pickUpStop() const {
-  if (!scene_.stopAtPickUp || !stones_) return std::nullopt;
+  if (!stones_) return std::nullopt;
   const PickUp p = detectPickUp(stoneSeries());
   const bool single = scene_.stones.count == 1;  // as tools/report/report.py tells single from group
   const std::optional<PickUpEvent>& e = single ? p.lifted : p.transported;
@@ -524,11 +523,14 @@ RunResult Simulation::run() {
       }
       if (sampled(s)) sample();
       if (framed(s)) writeVtk();
-      if (sampled(s))
-        if (auto why = pickUpStop()) {
-          result.message = *why;
+      if (sampled(s) && scene_.stopAtPickUp) {
+        // Every block decides from the same series; the reduction keeps them together regardless.
+        const std::optional<std::string> why = pickUpStop();
+        if (maxOverBlocks(why ? 1.0 : 0.0) > 0.0) {
+          result.message = why ? *why : "stopped with the other blocks at the pick-up (analysis.stop_at_pickup)";
           break;
         }
+      }
       if (checkpointInterval_ > 0 && s % checkpointInterval_ == 0) writeCheckpoint();
       if (root() && Clock::now() - lastFlush_ > std::chrono::seconds(10)) {
         series_.flush(options_.out / "series.csv");

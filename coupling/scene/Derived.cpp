@@ -142,7 +142,8 @@ Derived derive(const Scene& s) {
   const double q = m.lattice == lbm::LatticeKind::D3Q19 ? 19 : 27;
   const double bytesPdf = m.precision == lbm::Precision::Double ? 8 : 4;
   d.bytesPerCell = 2 * q * bytesPdf + 1 + (m.powerLaw ? 8 : 0) + (m.volumeAveraged ? 72 : 0) +
-                   (m.rans.model != lbm::RansModel::None ? 104 : 0);  // k, eps, nu_t, 2 buffers, u, g, nu, y
+                   (m.rans.model != lbm::RansModel::None ? 104 : 0) +  // k, eps, nu_t, 2 buffers, u, g, nu, y
+                   (m.les && m.lesModel == lbm::LesModel::Wale && m.rans.model == lbm::RansModel::None ? 32 : 0);  // WALE: u, nu_t
   d.memoryBytes = d.bytesPerCell * double(d.cells[0] + 2) * (d.cells[1] + 2) * (d.cells[2] + 2);
   if (s.stones.enabled) {
     const double dStone = s.stones.diameter_m;

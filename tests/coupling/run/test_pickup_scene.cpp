@@ -6,6 +6,7 @@
 // stone is within 5.4 %), so a change in the coupling that moves it by a few % more fails here.
 #include <gtest/gtest.h>
 
+#include <cmath>
 #include <filesystem>
 #include <fstream>
 
@@ -50,7 +51,8 @@ std::pair<nlohmann::json, std::string> runScene(const std::string& casePath, con
 // analysis.stop_at_pickup ends the run analysis.stop_delay_s after the scene's pick-up event.
 // Reference: the same scene run to its end. dt comes from run.end_time_s in both, so the stopped
 // run is the full one cut short: the same events to the last bit (one process, the same thread
-// count), and its last series row is the first one at or after the event + the delay.
+// count), and its last series row is the first one at or after the event + the delay (the code
+// takes "at" to within half a step; rows are llround(series_every_s / dt) steps apart).
 void expectCutShortAfter(const char* event, const std::string& casePath, double seriesEvery_s, double delay_s) {
   const std::string tag = std::string(event).substr(0, 5);
   const auto [full, fullMessage] = runScene(casePath, "stop_full_" + tag, {});
@@ -62,10 +64,16 @@ void expectCutShortAfter(const char* event, const std::string& casePath, double 
   EXPECT_EQ(cut["results"]["pickup"]["onset"], full["results"]["pickup"]["onset"]);
   EXPECT_TRUE(fullMessage.empty()) << fullMessage;
   EXPECT_NE(cutMessage.find("analysis.stop_at_pickup"), std::string::npos) << cutMessage;
+  const double dt = cut["derived"]["dt_s"].get<double>();
+  const double rowSpacing = double(std::llround(seriesEvery_s / dt)) * dt;
   const double tEvent = e["time_s"].get<double>(), tEnd = cut["results"]["time_s"].get<double>();
-  EXPECT_GE(tEnd, tEvent + delay_s - 1e-9);
-  EXPECT_LT(tEnd, tEvent + delay_s + seriesEvery_s + 1e-9);
+  EXPECT_GE(tEnd, tEvent + delay_s - 0.5 * dt);
+  EXPECT_LT(tEnd, tEvent + delay_s + rowSpacing);
+  EXPECT_EQ(cut["results"]["last_time_s"], cut["results"]["time_s"]);  // the stop came after its row
   EXPECT_LT(cut["results"]["steps_done"].get<double>(), full["results"]["steps_done"].get<double>());
+  // Both say which build made them (tools/cmake/BuildInfo.cmake), and it is this one.
+  EXPECT_EQ(cut["build"], full["build"]);
+  EXPECT_FALSE(cut["build"]["commit"].get<std::string>().empty());
 }
 
 // One stone (stones.count = 1) stops on its lift; output.series_every_s = 0.02 in the case.
