@@ -15,7 +15,7 @@ ctest --test-dir build --output-on-failure --timeout 1500
 
 if [ "${BALLAST_SKIP_SANITIZERS:-0}" != 1 ]; then
   cmake -S . -B build-asan -DCMAKE_BUILD_TYPE=Debug -DBALLAST_SANITIZE=ON -DBALLAST_BENCH=OFF -DBALLAST_MPI=OFF
-  cmake --build build-asan -j"$jobs"
+  cmake --build build-asan -j"$jobs" --target unit_tests  # the validation executables are not run here
   ASAN_OPTIONS="detect_leaks=1:abort_on_error=1" UBSAN_OPTIONS="print_stacktrace=1:halt_on_error=1" \
     ctest --test-dir build-asan -L unit -LE paraview --output-on-failure --timeout 1500
 fi

@@ -208,9 +208,11 @@ void SphereMapping::findLinkDirections(const lbm::Fluid& fluid, const std::vecto
     std::uint32_t mask = 0;
     if (inner <= 0.0 || (cellCentre(b, g[0], g[1], g[2]) - s.centre).squaredNorm() >= inner * inner)
       for (int q = 1; q < L.Q; ++q) {
-        const std::size_t f = i - b.offset(L.c[q]);  // fluid cell whose link along c_q ends in i
-        if (flags[f] == lbm::CellType::Fluid && b.isInterior(g[0] - L.c[q][0], g[1] - L.c[q][1], g[2] - L.c[q][2]))
-          mask |= 1u << q;
+        // The fluid cell whose link along c_q ends in i. An owned cell may be a ghost (spheres are
+        // mapped onto the ghost planes of a decomposed pipe), so its neighbour may lie beyond the
+        // block's allocation: ask whether it is interior before reading its flag.
+        if (!b.isInterior(g[0] - L.c[q][0], g[1] - L.c[q][1], g[2] - L.c[q][2])) continue;
+        if (flags[i - b.offset(L.c[q])] == lbm::CellType::Fluid) mask |= 1u << q;
       }
     linkMask_[std::size_t(j)] = mask;
   }
