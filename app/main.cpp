@@ -128,8 +128,7 @@ int check(const coupling::Scene& s) {
                 s.stones.diameter_m, d.stoneDiameterCells, s.stones.density_kg_m3, s.stones.screenHeight_m);
     if (s.stopAtPickUp)
       std::printf("stop             %g s after the %s (analysis.stop_at_pickup): the run time above, to t = %g s, is "
-                  "an upper bound\n", s.stopDelay_s, s.stones.count == 1 ? "single-stone pick-up" : "group pick-up (80 % out)",
-                  s.endTime_s);
+                  "an upper bound\n", s.stopDelay_s, coupling::pickUpName(s.stones.single()), s.endTime_s);
     if (s.coupling.resolved) {
       std::printf("coupling         resolved: %s bounce-back with momentum exchange%s\n",
                   s.coupling.bouzidi ? "Bouzidi" : "simple", s.coupling.lubrication ? ", lubrication below one cell" : "");

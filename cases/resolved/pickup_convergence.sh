@@ -39,14 +39,15 @@ echo "$runs" | while read -r name d n end extra; do
   [ -f "$r/summary.json" ] && continue
   sets=""
   for kv in ${extra:-}; do sets="$sets --set $kv"; done
-  if [ "$n" = 0 ]; then
-    "$exe" run cases/default.toml -q --set domain.height_m=0.3 --set stones.diameter_m="$d" \
-      --set run.end_time_s="$end" --set output.vtk_every_s=0 --set analysis.stop_at_pickup=true $sets --out "$r" || [ $? -eq 3 ]  # 3: unstable; its summary.json is kept (a row needs its pick-up)
+  if [ "$n" = 0 ]; then  # the unresolved twin: the default scene's 15 mm cells on the same section
+    scene=cases/default.toml sets="$sets --set domain.height_m=0.3"
   else
-    dx=$(/usr/bin/python3 -c "print($d / $n)")
-    "$exe" run cases/resolved/single_30mm_slurry_resolved.toml -q --set stones.diameter_m="$d" \
-      --set lattice.dx_m="$dx" --set run.end_time_s="$end" --set output.vtk_every_s=0 --set analysis.stop_at_pickup=true $sets --out "$r" || [ $? -eq 3 ]  # 3: unstable; its summary.json is kept (a row needs its pick-up)
+    scene=cases/resolved/single_30mm_slurry_resolved.toml
+    sets="$sets --set lattice.dx_m=$(/usr/bin/python3 -c "print($d / $n)")"
   fi
+  # Exit 3: unstable; its summary.json is kept (a row needs its pick-up).
+  "$exe" run "$scene" -q --set stones.diameter_m="$d" --set run.end_time_s="$end" --set output.vtk_every_s=0 \
+    --set analysis.stop_at_pickup=true $sets --out "$r" || [ $? -eq 3 ]
 done
 /usr/bin/python3 cases/resolved/plot_pickup_convergence.py --runs "$out" \
   --csv docs/resolved/pickup_convergence.csv --png docs/resolved/pickup_convergence.png

@@ -28,9 +28,8 @@ FIELDS = ["run", "stone_mm", "route", "cells_per_diameter", "grid", "steps", "ce
           "onset_m_s", "pickup_m_s", "pickup_time_s", "status", "wall_s", "mlups", "source"]
 
 
-def row_of(folder):
-    """One CSV row from a run folder's summary.json; None without a single-stone pick-up."""
-    j = json.loads((folder / "summary.json").read_text())
+def row_of(folder, j):
+    """One CSV row from a run folder and its summary.json j; None without a single-stone pick-up."""
     d, p = j["derived"], j["results"].get("pickup") or {}
     single = p.get("single_stone_lifted")
     if single is None:
@@ -55,10 +54,11 @@ def rebuild(runs, csv_path):
     if csv_path.exists():
         rows = {r["run"]: r for r in csv.DictReader(csv_path.open())}
     for s in sorted(runs.glob("*/summary.json")):
-        r = row_of(s.parent)
+        j = json.loads(s.read_text())
+        r = row_of(s.parent, j)
         if r is None:
-            print(f"{s.parent}: no single-stone pick-up in its summary.json (status "
-                  f'{json.loads(s.read_text())["status"]}): no row; remove the folder to rerun it with a later end time')
+            print(f"{s.parent}: no single-stone pick-up in its summary.json (status {j['status']}): no row; "
+                  "remove the folder to rerun it with a later end time")
         else:
             rows[r["run"]] = r
     tmp = csv_path.with_suffix(".tmp")

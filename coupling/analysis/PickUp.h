@@ -39,4 +39,12 @@ struct PickUp {
 
 PickUp detectPickUp(const StoneSeries& s, const PickUpRules& rules = {});
 
+// The event that is a scene's pick-up (a single stone: lifted; a group: transported), and its name.
+inline const std::optional<PickUpEvent>& pickUpOf(const PickUp& p, bool singleStone) {
+  return singleStone ? p.lifted : p.transported;
+}
+inline const char* pickUpName(bool singleStone) {
+  return singleStone ? "single-stone pick-up" : "group pick-up (80 % out)";
+}
+
 }  // namespace ballast::coupling

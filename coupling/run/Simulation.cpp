@@ -438,12 +438,11 @@ StoneSeries Simulation::stoneSeries() const {
 std::optional<std::string> Simulation::pickUpStop() const {
   if (!stones_) return std::nullopt;
   const PickUp p = detectPickUp(stoneSeries());
-  const bool single = scene_.stones.count == 1;  // as tools/report/report.py tells single from group
-  const std::optional<PickUpEvent>& e = single ? p.lifted : p.transported;
+  const std::optional<PickUpEvent>& e = pickUpOf(p, scene_.stones.single());
   if (!e || time() < e->time_s + scene_.stopDelay_s - 0.5 * derived_.units.dt) return std::nullopt;
   char buf[200];
   std::snprintf(buf, sizeof buf, "stopped at t = %.4g s, %g s after the %s at t = %.4g s (analysis.stop_at_pickup)",
-                time(), scene_.stopDelay_s, single ? "single-stone pick-up" : "group pick-up (80 % out)", e->time_s);
+                time(), scene_.stopDelay_s, pickUpName(scene_.stones.single()), e->time_s);
   return std::string(buf);
 }
 

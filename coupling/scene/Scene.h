@@ -46,6 +46,9 @@ struct StoneSettings {
   double settleMaxTime_s = 5.0;           // stones.settle_max_time_s: the bed forms before the flow
   long long seed = 1;                     // stones.seed (insertion lattice jitter)
   double liftHeight_m = 0.0;              // stones.lift_height_m: "lifted" above the settled bed top + this (0: one diameter)
+  // One stone, not a group (its pick-up is the lift, a group's is 80 % out; tools/report/report.py
+  // tells them apart the same way).
+  bool single() const { return count == 1; }
 };
 
 // [coupling]: how the fluid and the stones exchange momentum.

@@ -14,9 +14,7 @@ namespace fs = std::filesystem;
 
 namespace {
 Scene tinyPipe(std::vector<std::string> overrides) { return test::sceneFrom("tests/coupling/output/tiny_pipe.toml", overrides); }
-}  // namespace
 
-namespace {
 // The run to 0.6 s in one go, and to 0.3 s then restarted to 0.6 s, with the same overrides.
 void expectRestartBitForBit(const std::string& name, const std::vector<std::string>& overrides) {
   const fs::path base = fs::path(::testing::TempDir()) / name;
