@@ -1,21 +1,30 @@
 #!/usr/bin/env bash
 # Set-up command 2: install what is missing, build, and run every test:
-#   1. Release build, all tests (labels unit, validation, and the pvpython checks);
-#   2. AddressSanitizer + UndefinedBehaviorSanitizer build, the unit tests again.
-# BALLAST_SKIP_SANITIZERS=1 skips step 2 (for quick local runs).
+#   1. Release build; the unit, mpi and pvpython tests as many at a time as there are cores, one
+#      OpenMP thread each (the tests of the threaded paths set their own thread count: 2); then
+#      the validation tests one at a time on every core;
+#   2. AddressSanitizer + UndefinedBehaviorSanitizer build, the unit tests again the same way.
+# Each phase prints its wall time. BALLAST_SKIP_SANITIZERS=1 skips step 2 (for quick local runs).
 set -euo pipefail
 cd "$(dirname "$0")/.."
-bash tools/install-deps.sh
 jobs="$(nproc)"
-export OMP_NUM_THREADS="${OMP_NUM_THREADS:-2}"
+phase() { echo "== tools/test.sh: $1 done after ${SECONDS} s"; }
+bash tools/install-deps.sh
+phase "install-deps"
 
 cmake -S . -B build -DCMAKE_BUILD_TYPE=Release
 cmake --build build -j"$jobs"
-ctest --test-dir build --output-on-failure --timeout 1500
+phase "Release build"
+OMP_NUM_THREADS=1 ctest --test-dir build -LE validation -j"$jobs" --output-on-failure --timeout 1500
+phase "unit, mpi and pvpython tests"
+OMP_NUM_THREADS="${OMP_NUM_THREADS:-$jobs}" ctest --test-dir build -L validation --output-on-failure --timeout 1500
+phase "validation tests"
 
 if [ "${BALLAST_SKIP_SANITIZERS:-0}" != 1 ]; then
   cmake -S . -B build-asan -DCMAKE_BUILD_TYPE=Debug -DBALLAST_SANITIZE=ON -DBALLAST_BENCH=OFF -DBALLAST_MPI=OFF
   cmake --build build-asan -j"$jobs" --target unit_tests  # the validation executables are not run here
-  ASAN_OPTIONS="detect_leaks=1:abort_on_error=1" UBSAN_OPTIONS="print_stacktrace=1:halt_on_error=1" \
-    ctest --test-dir build-asan -L unit -LE paraview --output-on-failure --timeout 1500
+  phase "sanitizer build"
+  OMP_NUM_THREADS=1 ASAN_OPTIONS="detect_leaks=1:abort_on_error=1" UBSAN_OPTIONS="print_stacktrace=1:halt_on_error=1" \
+    ctest --test-dir build-asan -L unit -LE paraview -j"$jobs" --output-on-failure --timeout 1500
+  phase "sanitized unit tests"
 fi

@@ -36,7 +36,8 @@ ballast_test(resolved_validation_tests LABEL validation LIBS ballast_coupling SO
 add_executable(settling_box_study resolved/settling_box_study.cpp resolved/SettlingBox.cpp)
 target_link_libraries(settling_box_study PRIVATE ballast_coupling CLI11::CLI11)
 
-# The default pick-up scene against the paper (~25 s): label validation.
+# The default pick-up scene against the paper, and stopped at its pick-up; a group stopped at 80 %
+# out (~17 s): label validation.
 ballast_test(pickup_scene_tests LABEL validation LIBS ballast_coupling SOURCES run/test_pickup_scene.cpp)
 target_compile_definitions(pickup_scene_tests PRIVATE BALLAST_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 
@@ -159,6 +160,15 @@ if(BALLAST_MPI AND PVPYTHON)
       COMMAND ${mpi_run} ${PROJECT_SOURCE_DIR}/tests/coupling/run/tiny_resolved_pipe.toml resolved_ranks_run_${np} 0.2 0.4 ${np}
       WORKING_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR})
   endforeach()
+  # analysis.stop_at_pickup on 2 ranks (tests/coupling/run/mpi_stop.sh): one stone of the tiny
+  # stone pipe across the block face, lifted at t = 0.29 s; every block stops at the one-rank step.
+  add_test(NAME ballast_stop_at_pickup_on_2_ranks
+    COMMAND sh ${PROJECT_SOURCE_DIR}/tests/coupling/run/mpi_stop.sh $<TARGET_FILE:ballast> $<TARGET_FILE:ballast-mpi>
+      ${MPIEXEC_EXECUTABLE} ${PROJECT_SOURCE_DIR}/tests/coupling/run/tiny_stone_pipe.toml stop_ranks_run 2
+      --set stones.count=1 --set stones.screen_height_m=0.13
+    WORKING_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR})
+  set_tests_properties(ballast_stop_at_pickup_on_2_ranks PROPERTIES LABELS mpi TIMEOUT 300
+    ENVIRONMENT "OMP_NUM_THREADS=1;OMPI_ALLOW_RUN_AS_ROOT=1;OMPI_ALLOW_RUN_AS_ROOT_CONFIRM=1")
   set_tests_properties(ballast_run_on_two_ranks ballast_stones_on_2_ranks ballast_stones_on_4_ranks
     ballast_resolved_stones_on_2_ranks ballast_resolved_stones_on_4_ranks PROPERTIES
     LABELS "mpi;paraview" TIMEOUT 300

@@ -1,7 +1,8 @@
 #!/bin/sh
 # Runs killed by SIGKILL at five spread-out moments (issue 9): with a checkpoint every step
 # (0.0005 s) and VTK output every second step, writing takes most of the run, so the kills land
-# during output and during checkpoint writes as well as between them. After each kill every file
+# during output and during checkpoint writes as well as between them. The ramp is twice the
+# case's (8 m/s^2) so that both stones leave the pipe (at 0.38-0.39 s) inside a 0.45 s run. After each kill every file
 # the run left under its final name is whole (VTK files end with </VTKFile>, every series.csv row
 # has the header's field count, no summary.json yet), and when a checkpoint exists
 # `ballast run --restart` continues to the same series.csv, byte for byte, as the uninterrupted
@@ -9,7 +10,7 @@
 set -eu
 ballast=$1 case=$2 work=$3
 rm -rf "$work" && mkdir -p "$work"
-sets="--set run.end_time_s=0.6 --set output.vtk_every_s=0.001 --set checkpoint.every_s=0.0005"
+sets="--set run.end_time_s=0.45 --set inlet.ramp_rate_m_s2=8 --set output.vtk_every_s=0.001 --set checkpoint.every_s=0.0005"
 t0=$(date +%s.%N)
 "$ballast" run "$case" $sets --out "$work/whole" -q
 length=$(echo "$(date +%s.%N) $t0" | awk '{print $1 - $2}')

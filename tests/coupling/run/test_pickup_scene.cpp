@@ -16,25 +16,6 @@
 using namespace ballast::coupling;
 namespace fs = std::filesystem;
 
-TEST(PickUpScene, DefaultSingleStoneNearThePaper) {
-  const fs::path out = fs::path(::testing::TempDir()) / "pickup_default";
-  fs::remove_all(out);
-  Simulation sim(test::sceneFrom("cases/default.toml", {"output.vtk_every_s=0", "checkpoint.every_s=0"}),
-                 RunOptions{out, true, false});
-  ASSERT_EQ(sim.run().exitCode, 0);
-  const std::string report = sim.pickUpReport();
-  RecordProperty("report", report);
-  std::ifstream in(out / "summary.json");
-  const auto j = nlohmann::json::parse(in);
-  const auto& lifted = j["results"]["pickup"]["single_stone_lifted"];
-  ASSERT_FALSE(lifted.is_null()) << report;
-  const double u = lifted["inlet_velocity_m_s"].get<double>();
-  EXPECT_NEAR(u / 1.00, 1.0, 0.25) << report;
-  // Onset before lift, lift before the stone leaves the section.
-  EXPECT_LT(j["results"]["pickup"]["onset"]["inlet_velocity_m_s"].get<double>(), u);
-  EXPECT_GT(j["results"]["pickup"]["group_80_percent_out"]["inlet_velocity_m_s"].get<double>(), u);
-}
-
 // A scene run to its end or stopped by analysis.stop_at_pickup: its summary.json and the run's message.
 std::pair<nlohmann::json, std::string> runScene(const std::string& casePath, const std::string& name,
                                                 std::vector<std::string> sets) {
@@ -53,13 +34,17 @@ std::pair<nlohmann::json, std::string> runScene(const std::string& casePath, con
 // run is the full one cut short: the same events to the last bit (one process, the same thread
 // count), and its last series row is the first one at or after the event + the delay (the code
 // takes "at" to within half a step; rows are llround(series_every_s / dt) steps apart).
-void expectCutShortAfter(const char* event, const std::string& casePath, double seriesEvery_s, double delay_s) {
+// Returns the full run's summary.json.
+nlohmann::json expectCutShortAfter(const char* event, const std::string& casePath, double seriesEvery_s, double delay_s) {
   const std::string tag = std::string(event).substr(0, 5);
   const auto [full, fullMessage] = runScene(casePath, "stop_full_" + tag, {});
   const auto [cut, cutMessage] = runScene(casePath, "stop_cut_" + tag,
                                           {"analysis.stop_at_pickup=true", "analysis.stop_delay_s=" + std::to_string(delay_s)});
   const auto& e = full["results"]["pickup"][event];
-  ASSERT_FALSE(e.is_null()) << event;
+  if (e.is_null()) {
+    ADD_FAILURE() << event << " not reached: " << full["results"]["pickup"].dump();
+    return full;
+  }
   EXPECT_EQ(cut["results"]["pickup"][event], e);
   EXPECT_EQ(cut["results"]["pickup"]["onset"], full["results"]["pickup"]["onset"]);
   EXPECT_TRUE(fullMessage.empty()) << fullMessage;
@@ -74,11 +59,22 @@ void expectCutShortAfter(const char* event, const std::string& casePath, double 
   // Both say which build made them (tools/cmake/BuildInfo.cmake), and it is this one.
   EXPECT_EQ(cut["build"], full["build"]);
   EXPECT_FALSE(cut["build"]["commit"].get<std::string>().empty());
+  return full;
 }
 
-// One stone (stones.count = 1) stops on its lift; output.series_every_s = 0.02 in the case.
-TEST(PickUpScene, StopAtPickUpCutsTheFullRunShortAfterTheSameLift) {
-  expectCutShortAfter("single_stone_lifted", "cases/default.toml", 0.02, 0.2);
+// The default scene, run once to its end and once stopped 0.2 s after its lift (one stone,
+// stones.count = 1, stops on its lift; output.series_every_s = 0.02 in the case). The full run
+// against the paper, as in the file's header.
+TEST(PickUpScene, DefaultSingleStoneNearThePaperAndStoppedAfterTheSameLift) {
+  const nlohmann::json full = expectCutShortAfter("single_stone_lifted", "cases/default.toml", 0.02, 0.2);
+  const auto& p = full["results"]["pickup"];
+  ASSERT_FALSE(p["single_stone_lifted"].is_null()) << p.dump();
+  const double u = p["single_stone_lifted"]["inlet_velocity_m_s"].get<double>();
+  EXPECT_NEAR(u / 1.00, 1.0, 0.25) << p.dump();
+  // Onset before lift, lift before the stone leaves the section.
+  EXPECT_LT(p["onset"]["inlet_velocity_m_s"].get<double>(), u);
+  ASSERT_FALSE(p["group_80_percent_out"].is_null()) << p.dump();
+  EXPECT_GT(p["group_80_percent_out"]["inlet_velocity_m_s"].get<double>(), u);
 }
 
 // A group stops when 80 % of its mass is out: the six 20 mm stones of the unresolved cross-check
