@@ -51,3 +51,25 @@ echo "$runs" | while read -r name d n end extra; do
 done
 /usr/bin/python3 cases/resolved/plot_pickup_convergence.py --runs "$out" \
   --csv docs/resolved/pickup_convergence.csv --png docs/resolved/pickup_convergence.png
+# The pick-up report of the same folders (tools/report/report.py: the run table, the Fig. 10
+# analogue with each resolved point's cells per diameter, resolved against unresolved), copied to
+# docs/resolved/pickup_report.md.
+"$exe" report "$out"
+rm -rf docs/resolved/pickup_report && mkdir -p docs/resolved/pickup_report
+cp "$out"/report/*.png docs/resolved/pickup_report/
+{
+  echo "# Pick-up report: the resolved slurry stones at 8-24 cells per diameter and their unresolved twins (reproduce: \`sh cases/resolved/pickup_convergence.sh\`)"
+  tail -n +2 "$out/report.md" | sed -e 's|(report/|(pickup_report/|g' -e 's|`report/|`pickup_report/|g' -e "s|$(pwd)/||g"
+  cat <<'NOTE'
+
+## Notes
+
+- This report holds the run folders present under the study's folder. docs/resolved/pickup_convergence.csv
+  also keeps the rows of runs whose folders are gone (its column `source`), and
+  docs/speed-vs-error.md reads the series against resolution and cost.
+- d30_n16 has no unresolved pair here: it runs on a 0.2 m section, its twin on 0.3 m (d30_n8 gives
+  the same onset and pick-up on both, 0.661 and 0.749 m/s).
+- The 24-cell 75 mm run went unstable after its pick-up; its summary.json holds the pick-up
+  (docs/crosscheck.md, "In the slurry": lifted at t = 8.20 s, unstable at 8.75 s).
+NOTE
+} > docs/resolved/pickup_report.md.tmp && mv docs/resolved/pickup_report.md.tmp docs/resolved/pickup_report.md

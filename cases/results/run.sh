@@ -40,8 +40,11 @@ cp "$out"/report/*.png docs/results/
   (`cases/results/table2.sh`). The 30 kg groups of the size family on the 2 m pipe are sweeps of the same
   command; one group run takes 4-10 min on the 0.6 m section, hours on 2 m, so they are not in
   this report yet. The resolved
-  route at 16+ cells per diameter costs hours per size on 2 cores (docs/crosscheck.md for one
-  20 mm pair at 8 cells per diameter).
+  route at 16+ cells per diameter costs hours per size on 2 cores, so its runs have their own
+  report of the same kind: docs/resolved/pickup_report.md (`sh cases/resolved/pickup_convergence.sh`:
+  the 30, 50 and 75 mm slurry stones at 8-24 cells per diameter beside their unresolved twins on
+  a 0.3 m section, paired: 50 mm −1.0 % and 75 mm −1.2 % at 16 and 24 cells); docs/crosscheck.md
+  for the 20 mm pairs.
 - The paper's 30 kg group of 30 mm stones on the 2 m pipe (Fig. 10's group point; 801 stones,
   Cv 8.1 %; `ballast run cases/unresolved/slurry_group_30kg.toml --set output.vtk_every_s=4`, 2278 s
   wall on one core of a shared host, 2026-12-18): onset 0.40 m/s, 80 % out at 0.85 m/s (51 s)

@@ -158,12 +158,16 @@ def paper_diameter_values(table):
 
 
 def find_runs(root):
-    runs = []
-    for folder, dirs, files in os.walk(root):
+    """Every folder under root with a summary.json. Symbolic links to run folders are followed
+    (cases/resolved/pickup_convergence.sh links runs made elsewhere), each real folder once."""
+    runs, seen = [], set()
+    for folder, dirs, files in os.walk(root, followlinks=True):
         dirs.sort()
-        if os.path.abspath(folder) == os.path.abspath(os.path.join(root, "report")):
+        real = os.path.realpath(folder)
+        if real in seen or os.path.abspath(folder) == os.path.abspath(os.path.join(root, "report")):
             dirs[:] = []
             continue
+        seen.add(real)
         if "summary.json" in files:
             runs.append(Run(root, folder))
     return runs
@@ -466,7 +470,11 @@ def figure_10(runs, paper, folder):
             hit = sorted((r.d_mm, r.pickup()) for r in rs if r.pickup() is not None)
             if hit:
                 ax.plot([a for a, _ in hit], [b for _, b in hit], m, color=c, ms=8, ls="none",
-                        label=f"{route}, {kind}")
+                        label=f"{route}, {kind}" + (" (number: cells per diameter)" if route == "resolved" else ""))
+            for r in rs:  # a resolved point names its resolution: a convergence series reads as one
+                if route == "resolved" and r.pickup() is not None and r.cells_per_diameter():
+                    ax.annotate(f"{r.cells_per_diameter():.0f}", (r.d_mm, r.pickup()), xytext=(7, -3),
+                                textcoords="offset points", fontsize=7, color=c)
             for r in rs:
                 _ = r.series
             low = [(r.d_mm, r.max_inlet) for r in rs if r.pickup() is None and r.max_inlet is not None]

@@ -1,7 +1,8 @@
 #!/bin/bash
 # tools/report/report.py on the synthetic tree of report_fixture.py:
 #   check_report.sh FIXTURE_PY REPORT_PY TMPDIR
-# Fails (exit 1, with a message) unless report.md exists, lists the unstable run, holds the
+# Fails (exit 1, with a message) unless report.md exists, lists the unstable run (and a run linked
+# in twice once), holds the
 # resolved-against-unresolved row of the fixture's pair with the difference in % that the fixture's
 # summary.json files give (to 0.1 %), and the three figures exist as PNG files; and unless
 # report.py exits 2 on a folder without summary.json. PYTHON (default /usr/bin/python3, which has
@@ -17,6 +18,11 @@ fail() { echo "check_report: FAIL: $*" >&2; exit 1; }
 
 rm -rf "$TMP" && mkdir -p "$TMP/empty" || fail "cannot make $TMP"
 python3 "$FIXTURE" "$TMP/tree" || fail "fixture $FIXTURE exited $?"
+# The resolved run of the pair lives elsewhere and is linked into the tree twice (as
+# cases/resolved/pickup_convergence.sh links its runs): report.py reads it once, by its first name.
+mv "$TMP/tree/runs/single_20mm_resolved" "$TMP/elsewhere_resolved" || fail "cannot move the resolved run"
+ln -s "$TMP/elsewhere_resolved" "$TMP/tree/runs/single_20mm_resolved"
+ln -s "$TMP/elsewhere_resolved" "$TMP/tree/runs/zz_the_resolved_run_again"
 
 "$PY" "$REPORT" "$TMP/empty" 2>"$TMP/empty.err"
 rc=$?
@@ -49,6 +55,8 @@ lines = text.splitlines()
 for name in ["group_30mm_30kg_staircase", "single_20mm_unresolved", "single_20mm_resolved", "single_75mm_unstable"]:
     if not any(l.startswith(f"| runs/{name} |") for l in lines):
         fail(f"run table has no row for runs/{name}")
+if any(l.startswith("| runs/zz_the_resolved_run_again |") for l in lines):
+    fail("a run linked into the tree twice has two rows")
 if not any(l.startswith("- `runs/single_75mm_unstable`: unstable") for l in lines):
     fail("the unstable run is not listed among the runs that did not complete")
 
