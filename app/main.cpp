@@ -8,6 +8,7 @@
 
 #include <array>
 #include <chrono>
+#include <cmath>
 #include <cstdlib>
 #include <functional>
 #include <memory>
@@ -18,6 +19,7 @@
 #include <iostream>
 #include <map>
 
+#include "coupling/analysis/PickUpEstimate.h"
 #include "coupling/output/AtomicFile.h"
 #include "coupling/resolved/drag/FixedSphereDrag.h"
 #include "coupling/run/BuildInfo.h"
@@ -126,9 +128,22 @@ int check(const coupling::Scene& s) {
   if (s.stones.enabled) {
     std::printf("stones           %.0f of d = %g m (%.3g cells), rho %g kg/m^3, on a screen at %g m\n", d.stoneCount,
                 s.stones.diameter_m, d.stoneDiameterCells, s.stones.density_kg_m3, s.stones.screenHeight_m);
-    if (s.stopAtPickUp)
+    const coupling::PickUpEstimate pe = coupling::estimatePickUp(s);
+    const coupling::Settling& st = pe.settling;
+    std::printf("settling         u_t = %.3g m/s (one stone in the still fluid, Eqs. 6-8: mu %.3g Pa s at u_t/d, Re %.3g); "
+                "expected %s ", st.velocity_m_s, st.viscosity_Pa_s, st.reynolds, coupling::pickUpName(s.stones.single()));
+    if (pe.pickUp_s)
+      std::printf("near t = %.4g s (coupling/analysis/PickUpEstimate.h)\n", *pe.pickUp_s);
+    else
+      std::printf("after t = %g s: not in this run\n", s.endTime_s);
+    if (s.stopAtPickUp) {
       std::printf("stop             %g s after the %s (analysis.stop_at_pickup): the run time above, to t = %g s, is "
-                  "an upper bound\n", s.stopDelay_s, coupling::pickUpName(s.stones.single()), s.endTime_s);
+                  "an upper bound", s.stopDelay_s, coupling::pickUpName(s.stones.single()), s.endTime_s);
+      if (pe.stop_s)
+        std::printf("; expected end near t = %.4g s, ~%.3g s of run time", *pe.stop_s,
+                    e.setupSeconds + e.perRunSeconds + e.stepSeconds * std::ceil(*pe.stop_s / d.units.dt));
+      std::printf("\n");
+    }
     if (s.coupling.resolved) {
       std::printf("coupling         resolved: %s bounce-back with momentum exchange%s\n",
                   s.coupling.bouzidi ? "Bouzidi" : "simple", s.coupling.lubrication ? ", lubrication below one cell" : "");

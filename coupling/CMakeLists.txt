@@ -19,6 +19,7 @@ add_library(ballast_coupling STATIC
   run/Sweep.cpp
   unresolved/forces/DragTable.cpp
   analysis/PickUp.cpp
+  analysis/PickUpEstimate.cpp
   analysis/Stages.cpp
   resolved/mapping/SphereMapping.cpp
   resolved/momentum_exchange/MomentumExchange.cpp

@@ -12,8 +12,11 @@ csv=docs/estimate/check_vs_run.csv
 echo "scene,overrides,estimate_s,measured_s,ratio" > "$csv.tmp"
 run_one() {  # name case [--set k=v ...]
   local name="$1" case="$2"; shift 2
-  local est
-  est=$(build/ballast check "$case" "$@" | sed -n 's/^run time *~\([0-9.e+]*\) s.*/\1/p')
+  local est check
+  check=$(build/ballast check "$case" "$@")
+  # A run that stops at its pick-up (analysis.stop_at_pickup): the estimate of the stop line.
+  est=$(echo "$check" | sed -n 's/^stop .*expected end near t = [0-9.e+]* s, ~\([0-9.e+]*\) s of run time.*/\1/p')
+  [ -n "$est" ] || est=$(echo "$check" | sed -n 's/^run time *~\([0-9.e+]*\) s.*/\1/p')
   rm -rf "$out/$name"
   build/ballast run "$case" "$@" --out "$out/$name" -q > /dev/null || true
   local wall
@@ -36,4 +39,9 @@ run_one group_30mm cases/unresolved/slurry_group_30mm_section.toml --set run.end
 run_one group_resolved_20mm cases/crosscheck/group_20mm_viscous_resolved.toml
 run_one group_unresolved_20mm cases/crosscheck/group_20mm_viscous_unresolved.toml
 run_one water_group_20mm cases/unresolved/water_group_table2.toml --set inlet.ramp_max_m_s=0.9
+# Runs that stop at their pick-up: the estimate is that of the expected end (the inlet reaching the
+# stone's settling velocity; for a group plus its rise out of the section), not of run.end_time_s.
+run_one default_stopped cases/default.toml --set analysis.stop_at_pickup=true
+run_one unresolved_75mm_stopped cases/unresolved/single_75mm_slurry.toml --set analysis.stop_at_pickup=true
+run_one group_unresolved_20mm_stopped cases/crosscheck/group_20mm_viscous_unresolved.toml --set analysis.stop_at_pickup=true
 mv "$csv.tmp" "$csv"

@@ -3,6 +3,7 @@
 
     /usr/bin/python3 cases/stability/map.py fluid  [--work out/stability] [--jobs 2]
     /usr/bin/python3 cases/stability/map.py stones [--work out/stability] [--jobs 2]
+    /usr/bin/python3 cases/stability/map.py resolved [--work out/stability] [--jobs 2]
     /usr/bin/python3 cases/stability/map.py report [--work out/stability]   # docs/stability/*
 
 fluid:  the paper's pipe with the slurry (pipe_slurry.toml) for each collision operator, with and
@@ -13,6 +14,8 @@ fluid:  the paper's pipe with the slurry (pipe_slurry.toml) for each collision o
         own health check stops it at NaN, density outside [0.5, 2] or |u| > 0.5 in lattice units).
 stones: dense beds (the 30 mm slurry group at Cv 8-24 % of the section) and moving stones at
         density ratios 1.1-2.7 on both routes, each for 20 000 steps.
+resolved: a resolved stone (75 mm, 8 cells per diameter, slurry, LES) at inlet velocities 1-3.5 m/s
+        and Ma 0.1-0.2 with two operators, 20 000 steps each; writes docs/stability/resolved.{csv,md}.
 report: collects every run's summary.json into docs/stability/map.csv, stones.csv, map.png and
         the tables of docs/stability/tables.md.
 Runs are resumable: a point whose summary.json exists is not run again.
@@ -92,6 +95,52 @@ def stone_points():
         yield (f"ratio{ratio:g}_resolved", {"kind": "density ratio", "route": "resolved", "collision": "trt",
                                              "density_ratio": ratio}, resolved,
                [f"stones.density_kg_m3={rho:g}", "output.vtk_every_s=0"], STEPS)
+
+
+def resolved_points():
+    """A resolved stone at high inlet speed: the 75 mm slurry stone at 8 cells per diameter (the
+    cheapest row of docs/resolved/pickup_convergence.csv, 34 x 34 x 32 cells), LES on, the inlet
+    ramped to u over the first 2000 steps, then held, for each operator, u and Ma. At 1 m/s the
+    stone stays on the screen (its pick-up at this resolution is 1.14 m/s); at 2 and 3.5 m/s it is
+    lifted and carried out within the run, so the points cover the moving boundary at speed."""
+    case = ROOT / "cases" / "resolved" / "single_30mm_slurry_resolved.toml"
+    d, cells = 0.075, 8
+    dx = d / cells
+    for op in ("regularized", "trt"):
+        for u in (1.0, 2.0, 3.5):
+            for ma in (0.1, 0.2):
+                dt = ma * dx / (math.sqrt(3.0) * u)
+                yield (f"{op}_u{u:g}_ma{ma:g}", {"collision": op, "u": u, "mach": ma, "cells_per_diameter": cells}, case,
+                       [f"stones.diameter_m={d!r}", f"lattice.dx_m={dx!r}", f"lattice.collision={op}",
+                        f"lattice.dt_s={dt!r}", f"run.end_time_s={STEPS * dt!r}", "lattice.stability_limit=warn",
+                        "output.vtk_every_s=0", "checkpoint.every_s=0"], (u, RAMP_STEPS * dt))
+
+
+def main_resolved(work, jobs):
+    """Runs resolved_points() and writes docs/stability/resolved.csv and resolved.md."""
+    points = list(resolved_points())
+    with cf.ThreadPoolExecutor(jobs) as pool:
+        futs = [pool.submit(run, case, o, work / "resolved" / n, t) for n, _, case, o, t in points]
+        for i, f in enumerate(cf.as_completed(futs)):
+            print(f"{i + 1}/{len(futs)} {f.result().name}", flush=True)
+    rows = []
+    for n, p, _, _, _ in points:
+        out = work / "resolved" / n
+        series = list(csv.DictReader((out / "series.csv").open())) if (out / "series.csv").exists() else []
+        left = next((r["time_s"] for r in series if r.get("stones_in_pipe") == "0"), "")
+        rows.append({**p, **outcome(out), "stone_left_at_s": left})
+    docs = ROOT / "docs" / "stability"
+    docs.mkdir(parents=True, exist_ok=True)
+    write_csv(docs / "resolved.csv", rows)
+    lines = ["<!-- written by cases/stability/map.py resolved; do not edit -->", "",
+             "| operator | u (m/s) | Ma | tau_floor - 1/2 | steps done of 20 000 | stone carried out at (s) | "
+             "max speed / inlet at the end | wall (s) |", "|---|---:|---:|---:|---:|---:|---:|---:|"]
+    for r in rows:
+        done = "all" if r["status"] == "completed" else f"**{r['steps_done']}** ({r['status']})"
+        lines.append(f"| {r['collision']} | {r['u']:g} | {r['mach']:g} | {r['tau_floor'] - 0.5:.1e} | {done} | "
+                     f"{r['stone_left_at_s'] or 'stays'} | {r['max_velocity_over_inlet']} | {float(r['wall_s'] or 0):.0f} |")
+    (docs / "resolved.md").write_text("\n".join(lines) + "\n")
+    print("\n".join(lines))
 
 
 def run(case, overrides, out, table=None):
@@ -274,7 +323,7 @@ def plot(rows, path):
 
 if __name__ == "__main__":
     ap = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
-    ap.add_argument("part", choices=["fluid", "stones", "report"])
+    ap.add_argument("part", choices=["fluid", "stones", "resolved", "report"])
     ap.add_argument("--work", default=str(ROOT / "out" / "stability"))
     ap.add_argument("--jobs", type=int, default=2)
     a = ap.parse_args()
@@ -283,5 +332,7 @@ if __name__ == "__main__":
         main_fluid(work, a.jobs)
     elif a.part == "stones":
         main_stones(work, a.jobs)
+    elif a.part == "resolved":
+        main_resolved(work, a.jobs)
     else:
         main_report(work)

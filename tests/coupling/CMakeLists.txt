@@ -11,6 +11,7 @@ ballast_test(coupling_tests LABEL unit LIBS ballast_coupling SOURCES
   analysis/test_pickup.cpp
   analysis/test_stages.cpp
   analysis/test_pump_sizing.cpp
+  analysis/test_pickup_estimate.cpp
   output/test_output.cpp)
 target_compile_definitions(coupling_tests PRIVATE BALLAST_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
   BALLAST_BINARY="$<TARGET_FILE:ballast>")

@@ -11,6 +11,7 @@
 #include <fstream>
 
 #include "RunFiles.h"
+#include "coupling/analysis/PickUpEstimate.h"
 #include "coupling/run/Simulation.h"
 
 using namespace ballast::coupling;
@@ -56,6 +57,17 @@ nlohmann::json expectCutShortAfter(const char* event, const std::string& casePat
   EXPECT_LT(tEnd, tEvent + delay_s + rowSpacing);
   EXPECT_EQ(cut["results"]["last_time_s"], cut["results"]["time_s"]);  // the stop came after its row
   EXPECT_LT(cut["results"]["steps_done"].get<double>(), full["results"]["steps_done"].get<double>());
+  // `ballast check`'s guess of that end (coupling/analysis/PickUpEstimate.h: the inlet reaching the
+  // stone's settling velocity, plus the group's rise out of the section) within the factor 1.5 that
+  // issue 7 asks of run-time estimates: the steps, and so the run time, scale with the end time.
+  const PickUpEstimate guess = estimatePickUp(test::sceneFrom(casePath, {"analysis.stop_delay_s=" + std::to_string(delay_s)}));
+  if (!guess.stop_s) {
+    ADD_FAILURE() << "estimated pick-up after the run's end";
+    return full;
+  }
+  ::testing::Test::RecordProperty("estimated_end_s", std::to_string(*guess.stop_s));
+  EXPECT_GT(*guess.stop_s / tEnd, 1.0 / 1.5) << "estimated end " << *guess.stop_s << " s, measured " << tEnd << " s";
+  EXPECT_LT(*guess.stop_s / tEnd, 1.5) << "estimated end " << *guess.stop_s << " s, measured " << tEnd << " s";
   // Both say which build made them (tools/cmake/BuildInfo.cmake), and it is this one.
   EXPECT_EQ(cut["build"], full["build"]);
   EXPECT_FALSE(cut["build"]["commit"].get<std::string>().empty());
