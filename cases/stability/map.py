@@ -113,7 +113,8 @@ def resolved_points():
                 yield (f"{op}_u{u:g}_ma{ma:g}", {"collision": op, "u": u, "mach": ma, "cells_per_diameter": cells}, case,
                        [f"stones.diameter_m={d!r}", f"lattice.dx_m={dx!r}", f"lattice.collision={op}",
                         f"lattice.dt_s={dt!r}", f"run.end_time_s={STEPS * dt!r}", "lattice.stability_limit=warn",
-                        "output.vtk_every_s=0", "checkpoint.every_s=0"], (u, RAMP_STEPS * dt))
+                        "inlet.ramp_start_s=0", f"inlet.ramp_rate_m_s2={u / (RAMP_STEPS * dt)!r}",
+                        f"inlet.ramp_max_m_s={u!r}", "output.vtk_every_s=0", "checkpoint.every_s=0"], None)
 
 
 def main_resolved(work, jobs):
