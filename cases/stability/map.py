@@ -128,7 +128,7 @@ def main_resolved(work, jobs):
     for n, p, _, _, _ in points:
         out = work / "resolved" / n
         series = list(csv.DictReader((out / "series.csv").open())) if (out / "series.csv").exists() else []
-        left = next((r["time_s"] for r in series if r.get("stones_in_pipe") == "0"), "")
+        left = next((f'{float(r["time_s"]):.3f}' for r in series if r.get("stones_in_pipe") == "0"), "")
         rows.append({**p, **outcome(out), "stone_left_at_s": left})
     docs = ROOT / "docs" / "stability"
     docs.mkdir(parents=True, exist_ok=True)

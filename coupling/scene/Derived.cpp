@@ -130,9 +130,9 @@ Derived derive(const Scene& s) {
     if (s.refuseBelowTauLimit) throw CaseError(why);
     d.warnings.push_back(why + " (lattice.stability_limit = \"warn\": running anyway)");
   }
-  if (d.tauMin < 0.51)
-    d.warnings.push_back("relaxation time down to " + fmt(d.tauMin, 6) +
-                         " (< 0.51): under-resolved shear layers rely on the " +
+  if (d.tauMin < kTauWarn)
+    d.warnings.push_back("relaxation time down to " + fmt(d.tauMin, 6) + " (< " + fmt(kTauWarn, 3) +
+                         "): under-resolved shear layers rely on the " +
                          std::string(eddyViscosity ? "eddy viscosity" : "collision operator's robustness"));
   if (d.tauMax > 3.0)
     d.warnings.push_back("relaxation time up to " + fmt(d.tauMax, 4) +
@@ -179,6 +179,11 @@ Derived derive(const Scene& s) {
                            "where stones touch each other or the wall, the cells pinched between them oscillate (3-4 m/s at "
                            "an inlet below 0.6 m/s, and divergence at tau <= 0.59, in docs/stability.md's resolved bed); "
                            "set coupling.average_two_steps = true");
+    if (s.coupling.resolved && s.model.collision == lbm::CollisionKind::TRT && d.tauMin < kTauWarn)
+      d.warnings.push_back("resolved stones with TRT at tau down to " + fmt(d.tauMin, 7) + ": in the resolved stone's stability "
+                           "map (docs/stability.md) TRT diverged at 4 of 6 slurry points (tau - 1/2 <= 3.4e-4; at the stone "
+                           "or the outlet), one of them inside the fluid map's limits, where lattice.collision = "
+                           "\"regularized\" ran all 6");
     if (d.kernelRadiusCells > d.pipeRadiusCells)
       d.warnings.push_back("the stones' kernel (radius " + fmt(d.kernelRadiusCells, 3) + " cells) is wider than the pipe (radius " +
                            fmt(d.pipeRadiusCells, 3) + " cells): the self-induced velocity correction assumes an unbounded "

@@ -18,5 +18,8 @@ StabilityEnvelope stabilityEnvelope(lbm::CollisionKind op, bool eddyViscosity);
 
 inline constexpr double kDensestBedMapped = 0.24;               // stones' volume / pipe-section volume
 inline constexpr double kDensityRatioMapped[2] = {1.1, 2.7};    // stone density / fluid density
+// Below this relaxation time a scene leans on its eddy viscosity or operator (warned), and a
+// resolved stone with TRT diverged in the resolved map (`map.py resolved`, tau - 1/2 <= 3.4e-4).
+inline constexpr double kTauWarn = 0.51;
 
 }  // namespace ballast::coupling

@@ -165,3 +165,28 @@ TEST(Derived, ResolvedBedWithExplicitLoadsWarns) {
   EXPECT_EQ(warned(deriveFrom(resolved, {"stones.count=1", "lattice.dx_m=0.003"})), 0);
   EXPECT_EQ(warned(deriveFrom(resolved, {"stones.count=3", "lattice.dx_m=0.003", "coupling.average_two_steps=true"})), 0);
 }
+
+// A resolved stone with TRT near tau = 1/2 warns (docs/stability.md, the resolved stone's map:
+// TRT diverged at 4 of 6 slurry points, the regularized operator ran all 6); the regularized
+// operator, and TRT in a viscous fluid (tau far from 1/2, where the cross-check's resolved TRT
+// runs ran 20 000 steps), do not.
+TEST(Derived, ResolvedStoneWithTrtNearHalfWarns) {
+  const std::string resolved = std::string(kPipe) +
+                               "[stones]\ndiameter_m = 0.075\ncount = 1\n[coupling]\nroute = \"resolved\"\n";
+  const auto warned = [](const Derived& d) {
+    int k = 0;
+    for (const auto& w : d.warnings) k += w.find("resolved stones with TRT") != std::string::npos;
+    return k;
+  };
+  const std::vector<std::string> fine = {"lattice.dx_m=0.009375", "lattice.stability_limit=warn"};
+  auto with = [&](std::vector<std::string> more) {
+    more.insert(more.end(), fine.begin(), fine.end());
+    return more;
+  };
+  EXPECT_EQ(warned(deriveFrom(resolved, with({"lattice.collision=trt"}))), 1);
+  EXPECT_EQ(warned(deriveFrom(resolved, with({}))), 0);
+  std::string viscous = resolved;
+  const std::size_t from = viscous.find("rheology = \"power_law\""), to = viscous.find("[domain]");
+  viscous.replace(from, to - from, "rheology = \"newtonian\"\nviscosity_Pa_s = 5.0\n");  // tau 0.524
+  EXPECT_EQ(warned(deriveFrom(viscous, with({"lattice.collision=trt"}))), 0);
+}
