@@ -22,8 +22,9 @@ if(BALLAST_NATIVE AND NOT BALLAST_SANITIZE AND NOT BALLAST_TSAN)
   add_compile_options(-march=native)
 endif()
 if(BALLAST_SANITIZE)
-  # -O1: the fully inlined kernels take minutes per file to instrument at -O2. -g1 (line tables
-  # only, after the Debug build type's -g): the sanitizers' stack traces keep file and line, and a
+  # -O1: the fully inlined kernels take minutes per file to instrument at -O2. -g1 (line tables and
+  # functions, no local variables; after the Debug build type's -g, the last -g wins): the
+  # sanitizers' stack traces keep file and line, and a
   # kernel instance compiles in 92 s instead of 146 s (FluidD3Q19_float.cpp, 2026-12-21).
   add_compile_options(-O1 -g1 -fsanitize=address,undefined -fno-omit-frame-pointer -fno-sanitize-recover=all)
   add_link_options(-fsanitize=address,undefined)

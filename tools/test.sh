@@ -4,7 +4,8 @@
 #      OpenMP thread each (the tests of the threaded paths set their own thread count: 2); then
 #      the validation tests one at a time on every core;
 #   2. AddressSanitizer + UndefinedBehaviorSanitizer build, the unit tests again the same way.
-# Each phase prints its wall time. BALLAST_SKIP_SANITIZERS=1 skips step 2 (for quick local runs).
+# After each phase it prints the wall time elapsed since the start. A failing phase ends the script
+# (set -e): later phases do not run. BALLAST_SKIP_SANITIZERS=1 skips step 2 (for quick local runs).
 set -euo pipefail
 cd "$(dirname "$0")/.."
 jobs="$(nproc)"

@@ -129,7 +129,7 @@ def main_resolved(work, jobs):
         out = work / "resolved" / n
         series = list(csv.DictReader((out / "series.csv").open())) if (out / "series.csv").exists() else []
         left = next((f'{float(r["time_s"]):.3f}' for r in series if r.get("stones_in_pipe") == "0"), "")
-        rows.append({**p, **outcome(out), "stone_left_at_s": left})
+        rows.append({**outcome(out), **p, "stone_left_at_s": left})  # the point's own Mach, not the derived one
     docs = ROOT / "docs" / "stability"
     docs.mkdir(parents=True, exist_ok=True)
     write_csv(docs / "resolved.csv", rows)
@@ -139,7 +139,8 @@ def main_resolved(work, jobs):
     for r in rows:
         done = "all" if r["status"] == "completed" else f"**{r['steps_done']}** ({r['status']})"
         lines.append(f"| {r['collision']} | {r['u']:g} | {r['mach']:g} | {r['tau_floor'] - 0.5:.1e} | {done} | "
-                     f"{r['stone_left_at_s'] or 'stays'} | {r['max_velocity_over_inlet']} | {float(r['wall_s'] or 0):.0f} |")
+                     f"{r['stone_left_at_s'] or ('stays' if r['status'] == 'completed' else '–')} | "
+                     f"{r['max_velocity_over_inlet']} | {float(r['wall_s'] or 0):.0f} |")
     (docs / "resolved.md").write_text("\n".join(lines) + "\n")
     print("\n".join(lines))
 

@@ -26,15 +26,10 @@ Settling settlingVelocity(const SettlingStone& stone, double rhoF, const Rheolog
 }
 
 PickUpEstimate estimatePickUp(const Scene& s) {
-  Rheology fluid;
-  if (s.fluid.powerLaw) {
-    fluid = {true, s.fluid.K_Pa_sn, s.fluid.n, s.fluid.floor_Pa_s, s.fluid.cap_Pa_s};
-  } else {
-    const double mu = s.fluid.viscosity_Pa_s;
-    fluid = {false, mu, 1.0, mu, mu};
-  }
+  const Rheology fluid = s.fluid.powerLaw ? Rheology{true, s.fluid.K_Pa_sn, s.fluid.n, s.fluid.floor_Pa_s, s.fluid.cap_Pa_s}
+                                          : Rheology::newtonian(s.fluid.viscosity_Pa_s);
   const ShapeFactors shape = s.coupling.drag == "ganser" ? ganserShapeFactors(s.stones.shapeFactor) : ShapeFactors{};
-  PickUpEstimate e{settlingVelocity({s.stones.diameter_m, s.stones.density_kg_m3, shape}, s.fluid.density_kg_m3, fluid, 9.81),
+  PickUpEstimate e{settlingVelocity({s.stones.diameter_m, s.stones.density_kg_m3, shape}, s.fluid.density_kg_m3, fluid, kGravity_m_s2),
                    std::nullopt, std::nullopt};
   // Scan the inlet law (any kind: ramp, staircase, table) in steps of 1e-4 of the run.
   const double ut = e.settling.velocity_m_s, h = 1e-4 * s.endTime_s;

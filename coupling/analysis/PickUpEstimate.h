@@ -7,8 +7,10 @@
 // route's single-stone law (paper Eqs. 6-8; Ganser's shape factors with coupling.drag = "ganser"),
 // the slurry's viscosity that of the power law at the stone's shear rate u_t / d (as
 // coupling.drag_viscosity = "stone_shear"). Neither the wall, nor the screen, nor hindered settling
-// in a bed is modelled: a first estimate, checked against the default scenes' runs in
-// tests/coupling/run/test_pickup_scene.cpp.
+// in a bed is modelled, and a group counts as out when one stone would have risen from the screen
+// to the outlet: a first estimate, checked against the default scenes' runs in
+// tests/coupling/run/test_pickup_scene.cpp. Whatever coupling.drag says (Gidaspow, the resolved
+// table), the estimate uses Eq. 7, and the stone's shear rate whatever coupling.drag_viscosity says.
 #include <optional>
 
 #include "coupling/scene/Scene.h"
@@ -28,7 +30,7 @@ struct Settling {
 };
 
 // u_t of one stone in the still fluid under g (m/s^2) by bisection on the monotone drag, to 1e-12
-// relative. A Newtonian fluid is a Rheology with K = mu, n = 1 and no floor or cap.
+// relative. A Newtonian fluid: Rheology::newtonian(mu).
 Settling settlingVelocity(const SettlingStone& stone, double fluidDensity_kg_m3, const Rheology& fluid, double g_m_s2);
 
 struct PickUpEstimate {

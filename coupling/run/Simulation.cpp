@@ -42,7 +42,7 @@ UnresolvedParams unresolvedParams(const Scene& s, const Derived& d) {
   p.dx_m = d.units.dx;
   p.dt_s = d.units.dt;
   p.fluidDensity_kg_m3 = s.fluid.density_kg_m3;
-  p.gravity_m_s2 = Eigen::Vector3d(0.0, 0.0, -9.81);
+  p.gravity_m_s2 = Eigen::Vector3d(0.0, 0.0, -kGravity_m_s2);
   p.subcycles = s.coupling.demSubsteps;
   p.forces.drag = s.coupling.drag == "gidaspow" ? DragLaw::Gidaspow
                   : s.coupling.drag == "table"  ? DragLaw::Table
@@ -156,7 +156,7 @@ void Simulation::buildStones(const CheckpointData* restart) {
     p.dx_m = derived_.units.dx;
     p.dt_s = derived_.units.dt;
     p.fluidDensity_kg_m3 = scene_.fluid.density_kg_m3;
-    p.gravity_m_s2 = Eigen::Vector3d(0.0, 0.0, -9.81);
+    p.gravity_m_s2 = Eigen::Vector3d(0.0, 0.0, -kGravity_m_s2);
     p.boundary = scene_.coupling.bouzidi ? SphereBoundary::Bouzidi : SphereBoundary::Simple;
     p.subcycles = scene_.coupling.demSubsteps;
     p.averageTwoSteps = scene_.coupling.averageTwoSteps;

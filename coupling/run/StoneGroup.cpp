@@ -19,7 +19,7 @@ StoneGroup::StoneGroup(const Scene& s, const Derived& d, bool restoring) {
   dem::Material wall = dem::defaultWallMaterial();
   wall.youngs_modulus_Pa = st.youngsModulus_Pa;  // softened alike (docs/dem.md)
   dem::WorldConfig config;
-  config.gravity_m_s2 = Eigen::Vector3d(0.0, 0.0, -9.81);
+  config.gravity_m_s2 = Eigen::Vector3d(0.0, 0.0, -kGravity_m_s2);
   world_ = std::make_unique<dem::World>(config, std::vector<dem::Material>{ballast, wall});
   world_->setPairProperties(0, 0, dem::table3BallastBallast());
   world_->setPairProperties(0, 1, dem::table3BallastWall());

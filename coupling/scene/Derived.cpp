@@ -181,9 +181,9 @@ Derived derive(const Scene& s) {
                            "set coupling.average_two_steps = true");
     if (s.coupling.resolved && s.model.collision == lbm::CollisionKind::TRT && d.tauMin < kTauWarn)
       d.warnings.push_back("resolved stones with TRT at tau down to " + fmt(d.tauMin, 7) + ": in the resolved stone's stability "
-                           "map (docs/stability.md) TRT diverged at 4 of 6 slurry points (tau - 1/2 <= 3.4e-4; at the stone "
-                           "or the outlet), one of them inside the fluid map's limits, where lattice.collision = "
-                           "\"regularized\" ran all 6");
+                           "map (docs/stability.md; its slurry points all at tau - 1/2 <= 3.4e-4) TRT diverged at 4 of 6 "
+                           "(at the stone, the outlet or the inlet), one of them inside the fluid map's limits, where "
+                           "lattice.collision = \"regularized\" ran all 6");
     if (d.kernelRadiusCells > d.pipeRadiusCells)
       d.warnings.push_back("the stones' kernel (radius " + fmt(d.kernelRadiusCells, 3) + " cells) is wider than the pipe (radius " +
                            fmt(d.pipeRadiusCells, 3) + " cells): the self-induced velocity correction assumes an unbounded "

@@ -10,6 +10,8 @@
 
 namespace ballast::coupling {
 
+inline constexpr double kGravity_m_s2 = 9.81;  // stones fall along -z (the pipe axis) at g
+
 struct FluidProperties {
   double density_kg_m3 = 1000.0;          // fluid.density_kg_m3
   bool powerLaw = false;                  // fluid.rheology = "newtonian" | "power_law"

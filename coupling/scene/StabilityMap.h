@@ -18,8 +18,9 @@ StabilityEnvelope stabilityEnvelope(lbm::CollisionKind op, bool eddyViscosity);
 
 inline constexpr double kDensestBedMapped = 0.24;               // stones' volume / pipe-section volume
 inline constexpr double kDensityRatioMapped[2] = {1.1, 2.7};    // stone density / fluid density
-// Below this relaxation time a scene leans on its eddy viscosity or operator (warned), and a
-// resolved stone with TRT diverged in the resolved map (`map.py resolved`, tau - 1/2 <= 3.4e-4).
+// Below this relaxation time a scene leans on its eddy viscosity or operator (warned). The general
+// warning level: every point of the resolved stone's map (`map.py resolved`, where TRT diverged
+// at 4 of 6) lies below it, at tau - 1/2 <= 3.4e-4; it is not a measured boundary.
 inline constexpr double kTauWarn = 0.51;
 
 }  // namespace ballast::coupling

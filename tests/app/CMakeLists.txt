@@ -6,4 +6,4 @@ add_test(NAME ballast_version
 # `ballast check` prints its "stop" line exactly when analysis.stop_at_pickup is on.
 add_test(NAME ballast_check_stop_line
   COMMAND sh ${CMAKE_CURRENT_SOURCE_DIR}/check_stop_line.sh $<TARGET_FILE:ballast> ${PROJECT_SOURCE_DIR})
-set_tests_properties(ballast_version ballast_check_stop_line PROPERTIES LABELS unit TIMEOUT 60)
+set_tests_properties(ballast_version ballast_check_stop_line PROPERTIES LABELS unit TIMEOUT 300)

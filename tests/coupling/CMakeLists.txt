@@ -161,6 +161,14 @@ if(BALLAST_MPI AND PVPYTHON)
       COMMAND ${mpi_run} ${PROJECT_SOURCE_DIR}/tests/coupling/run/tiny_resolved_pipe.toml resolved_ranks_run_${np} 0.2 0.4 ${np}
       WORKING_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR})
   endforeach()
+  set_tests_properties(ballast_run_on_two_ranks ballast_stones_on_2_ranks ballast_stones_on_4_ranks
+    ballast_resolved_stones_on_2_ranks ballast_resolved_stones_on_4_ranks PROPERTIES
+    LABELS "mpi;paraview" TIMEOUT 300
+    ENVIRONMENT "OMP_NUM_THREADS=1;OMPI_ALLOW_RUN_AS_ROOT=1;OMPI_ALLOW_RUN_AS_ROOT_CONFIRM=1")
+endif()
+
+# Needs MPI only (no pvpython):
+if(BALLAST_MPI)
   # analysis.stop_at_pickup on 2 ranks (tests/coupling/run/mpi_stop.sh): one stone of the tiny
   # stone pipe across the block face, lifted at t = 0.29 s; every block stops at the one-rank step.
   add_test(NAME ballast_stop_at_pickup_on_2_ranks
@@ -169,9 +177,5 @@ if(BALLAST_MPI AND PVPYTHON)
       --set stones.count=1 --set stones.screen_height_m=0.13
     WORKING_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR})
   set_tests_properties(ballast_stop_at_pickup_on_2_ranks PROPERTIES LABELS mpi TIMEOUT 300
-    ENVIRONMENT "OMP_NUM_THREADS=1;OMPI_ALLOW_RUN_AS_ROOT=1;OMPI_ALLOW_RUN_AS_ROOT_CONFIRM=1")
-  set_tests_properties(ballast_run_on_two_ranks ballast_stones_on_2_ranks ballast_stones_on_4_ranks
-    ballast_resolved_stones_on_2_ranks ballast_resolved_stones_on_4_ranks PROPERTIES
-    LABELS "mpi;paraview" TIMEOUT 300
     ENVIRONMENT "OMP_NUM_THREADS=1;OMPI_ALLOW_RUN_AS_ROOT=1;OMPI_ALLOW_RUN_AS_ROOT_CONFIRM=1")
 endif()

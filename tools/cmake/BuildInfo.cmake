@@ -9,8 +9,11 @@ execute_process(COMMAND git -C "${SRC}" describe --always --dirty --abbrev=12
 if(NOT rc EQUAL 0 OR commit STREQUAL "")
   set(commit "unknown (not a git checkout)")
 elseif(commit MATCHES "-dirty$")
-  execute_process(COMMAND git -C "${SRC}" diff HEAD OUTPUT_VARIABLE diff ERROR_QUIET)
-  string(SHA1 hash "${diff}")
+  # Hashed from a file, byte for byte: OUTPUT_VARIABLE would turn CRLF into LF (a CSV in the diff
+  # gave a hash that `git diff HEAD | sha1sum` does not, caught by tests/app/check_version.sh).
+  execute_process(COMMAND git -C "${SRC}" diff HEAD OUTPUT_FILE "${OUT}.diff" ERROR_QUIET)
+  file(SHA1 "${OUT}.diff" hash)
+  file(REMOVE "${OUT}.diff")
   string(SUBSTRING "${hash}" 0 8 hash)
   set(commit "${commit}-${hash}")
 endif()

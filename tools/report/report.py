@@ -159,7 +159,7 @@ def paper_diameter_values(table):
 
 def find_runs(root):
     """Every folder under root with a summary.json. Symbolic links to run folders are followed
-    (cases/resolved/pickup_convergence.sh links runs made elsewhere), each real folder once."""
+    (a study folder may link runs made elsewhere), each real folder once."""
     runs, seen = [], set()
     for folder, dirs, files in os.walk(root, followlinks=True):
         dirs.sort()

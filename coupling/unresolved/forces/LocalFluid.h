@@ -23,6 +23,8 @@ struct LocalFluid {
 struct Rheology {
   bool powerLaw = false;
   double K_Pa_sn = 0.0, n = 1.0, floor_Pa_s = 0.0, cap_Pa_s = 0.0;
+  // A Newtonian fluid as this law: K = mu, n = 1, floor = cap = mu.
+  static Rheology newtonian(double mu_Pa_s) { return {false, mu_Pa_s, 1.0, mu_Pa_s, mu_Pa_s}; }
   double viscosity(double shearRate_1_s) const {
     if (!(shearRate_1_s > 0.0)) return cap_Pa_s;
     const double mu = K_Pa_sn * std::pow(shearRate_1_s, n - 1.0);

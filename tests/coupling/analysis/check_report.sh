@@ -18,11 +18,11 @@ fail() { echo "check_report: FAIL: $*" >&2; exit 1; }
 
 rm -rf "$TMP" && mkdir -p "$TMP/empty" || fail "cannot make $TMP"
 python3 "$FIXTURE" "$TMP/tree" || fail "fixture $FIXTURE exited $?"
-# The resolved run of the pair lives elsewhere and is linked into the tree twice (as
-# cases/resolved/pickup_convergence.sh links its runs): report.py reads it once, by its first name.
+# The resolved run of the pair lives elsewhere and is linked into the tree twice (a study folder
+# may link runs made elsewhere): report.py reads it once, by its first name.
 mv "$TMP/tree/runs/single_20mm_resolved" "$TMP/elsewhere_resolved" || fail "cannot move the resolved run"
-ln -s "$TMP/elsewhere_resolved" "$TMP/tree/runs/single_20mm_resolved"
-ln -s "$TMP/elsewhere_resolved" "$TMP/tree/runs/zz_the_resolved_run_again"
+ln -s "$TMP/elsewhere_resolved" "$TMP/tree/runs/single_20mm_resolved" || fail "cannot link the resolved run"
+ln -s "$TMP/elsewhere_resolved" "$TMP/tree/runs/zz_the_resolved_run_again" || fail "cannot link the resolved run"
 
 "$PY" "$REPORT" "$TMP/empty" 2>"$TMP/empty.err"
 rc=$?

@@ -16,13 +16,12 @@ using namespace ballast::coupling;
 
 namespace {
 constexpr double g = 9.81;
-Rheology newtonian(double mu) { return {false, mu, 1.0, mu, mu}; }
 double submergedWeight(double d, double rhoS, double rhoF) { return (rhoS - rhoF) * g * M_PI * d * d * d / 6.0; }
 }  // namespace
 
 TEST(SettlingVelocity, StokesBeadInGlycerol) {
   const double d = 1e-3, rhoS = 2500.0, rhoF = 1260.0, mu = 1.0;
-  const Settling s = settlingVelocity({d, rhoS, {}}, rhoF, newtonian(mu), g);
+  const Settling s = settlingVelocity({d, rhoS, {}}, rhoF, Rheology::newtonian(mu), g);
   const double exact = (rhoS - rhoF) * g * d * d / (18.0 * mu);
   ASSERT_LT(s.reynolds, 0.5);
   EXPECT_NEAR(s.velocity_m_s / exact, 1.0, 1e-9);
@@ -30,7 +29,7 @@ TEST(SettlingVelocity, StokesBeadInGlycerol) {
 
 TEST(SettlingVelocity, NewtonStoneInWater) {
   const double d = 0.03, rhoS = 2650.0, rhoF = 1000.0;
-  const Settling s = settlingVelocity({d, rhoS, {}}, rhoF, newtonian(1e-3), g);
+  const Settling s = settlingVelocity({d, rhoS, {}}, rhoF, Rheology::newtonian(1e-3), g);
   const double exact = std::sqrt(4.0 / 3.0 * g * d * (rhoS - rhoF) / (rhoF * 0.44));  // 1.213 m/s
   ASSERT_GT(s.reynolds, 1000.0);
   EXPECT_NEAR(s.velocity_m_s / exact, 1.0, 1e-9);
@@ -56,8 +55,8 @@ TEST(SettlingVelocity, PowerLawCreepingAndAtTheCap) {
 TEST(SettlingVelocity, GanserShapeInTheNewtonBranch) {
   const double d = 0.03, rhoS = 2650.0, rhoF = 1000.0;
   const ShapeFactors k = ganserShapeFactors(0.91);
-  const Settling sphere = settlingVelocity({d, rhoS, {}}, rhoF, newtonian(1e-3), g);
-  const Settling stone = settlingVelocity({d, rhoS, k}, rhoF, newtonian(1e-3), g);
+  const Settling sphere = settlingVelocity({d, rhoS, {}}, rhoF, Rheology::newtonian(1e-3), g);
+  const Settling stone = settlingVelocity({d, rhoS, k}, rhoF, Rheology::newtonian(1e-3), g);
   ASSERT_GT(stone.reynolds * k.k1 * k.k2, 1000.0);
   EXPECT_NEAR(stone.velocity_m_s / (sphere.velocity_m_s / std::sqrt(k.k2)), 1.0, 1e-9);
 }

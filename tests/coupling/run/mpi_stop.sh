@@ -15,7 +15,7 @@ stop="--set analysis.stop_at_pickup=true --set analysis.stop_delay_s=0.05"
 "$ballast" run "$case" "$@" $stop --out "$work/one" -q
 "$mpiexec" -np "$ranks" --oversubscribe "$mpi" run "$case" "$@" $stop --out "$work/many" > "$work/many.txt"
 [ "$(grep -c '(analysis.stop_at_pickup)$' "$work/many.txt")" = 1 ] ||
-  { echo "ballast-mpi printed the stop message $(grep -c stop_at_pickup "$work/many.txt") times, not once"; exit 1; }
+  { echo "ballast-mpi printed the stop message $(grep -c '(analysis.stop_at_pickup)$' "$work/many.txt") times, not once"; exit 1; }
 python3 - "$work/one" "$work/many" <<'PY'
 import csv, json, sys
 one, many = (json.load(open(d + "/summary.json")) for d in sys.argv[1:3])

@@ -87,6 +87,11 @@ TEST(PickUpScene, DefaultSingleStoneNearThePaperAndStoppedAfterTheSameLift) {
   EXPECT_LT(p["onset"]["inlet_velocity_m_s"].get<double>(), u);
   ASSERT_FALSE(p["group_80_percent_out"].is_null()) << p.dump();
   EXPECT_GT(p["group_80_percent_out"]["inlet_velocity_m_s"].get<double>(), u);
+  // The lone stone is lifted at its settling velocity (docs/crosscheck.md, "The settling velocity":
+  // the route's drag is Eq. 7 fed with the plug inlet's velocity): u_t of Eqs. 6-8 to 5 %,
+  // 0.789 m/s against 0.789 measured (2026-12-21).
+  const PickUpEstimate guess = estimatePickUp(test::sceneFrom("cases/default.toml", {}));
+  EXPECT_NEAR(guess.settling.velocity_m_s / u, 1.0, 0.05) << "u_t " << guess.settling.velocity_m_s << " m/s";
 }
 
 // A group stops when 80 % of its mass is out: the six 20 mm stones of the unresolved cross-check

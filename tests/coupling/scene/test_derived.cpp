@@ -40,6 +40,13 @@ Derived deriveFrom(const std::string& text, std::vector<std::string> overrides =
   return derive(readScene(r));
 }
 
+// How many of a scene's warnings contain `text`.
+int countWarnings(const Derived& d, const std::string& text) {
+  int k = 0;
+  for (const auto& w : d.warnings) k += w.find(text) != std::string::npos;
+  return k;
+}
+
 std::string refusal(const std::string& text, std::vector<std::string> overrides) {
   try {
     deriveFrom(text, overrides);
@@ -108,11 +115,7 @@ TEST(Derived, StabilityLimitWarnRunsBelowTheLimitWithTheRefusalAsWarning) {
 // 20 000 steps at Ma 0.1 but not at 0.2 in the paper's pipe; a scene at Ma 0.2 is derived with a
 // warning naming the map; the regularized operator with LES ran at 0.3, so the same Mach is quiet.
 TEST(Derived, MachAboveTheStabilityMapWarns) {
-  const auto warned = [](const Derived& d) {
-    for (const auto& w : d.warnings)
-      if (w.find("largest that ran 20 000 steps") != std::string::npos) return true;
-    return false;
-  };
+  const auto warned = [](const Derived& d) { return countWarnings(d, "largest that ran 20 000 steps") > 0; };
   const Derived trt = deriveFrom(kPipe, {"lattice.collision=trt", "lattice.target_mach=0.2"});
   EXPECT_DOUBLE_EQ(trt.machLimit, 0.1);
   EXPECT_TRUE(warned(trt));
@@ -156,11 +159,7 @@ TEST(Derived, StonesOutsideTheStabilityMapWarn) {
 TEST(Derived, ResolvedBedWithExplicitLoadsWarns) {
   const std::string resolved = std::string(kPipe) +
                                "[stones]\ndiameter_m = 0.03\n[coupling]\nroute = \"resolved\"\n";
-  const auto warned = [](const Derived& d) {
-    int k = 0;
-    for (const auto& w : d.warnings) k += w.find("resolved stones with explicit loads") != std::string::npos;
-    return k;
-  };
+  const auto warned = [](const Derived& d) { return countWarnings(d, "resolved stones with explicit loads"); };
   EXPECT_EQ(warned(deriveFrom(resolved, {"stones.count=3", "lattice.dx_m=0.003"})), 1);
   EXPECT_EQ(warned(deriveFrom(resolved, {"stones.count=1", "lattice.dx_m=0.003"})), 0);
   EXPECT_EQ(warned(deriveFrom(resolved, {"stones.count=3", "lattice.dx_m=0.003", "coupling.average_two_steps=true"})), 0);
@@ -173,11 +172,7 @@ TEST(Derived, ResolvedBedWithExplicitLoadsWarns) {
 TEST(Derived, ResolvedStoneWithTrtNearHalfWarns) {
   const std::string resolved = std::string(kPipe) +
                                "[stones]\ndiameter_m = 0.075\ncount = 1\n[coupling]\nroute = \"resolved\"\n";
-  const auto warned = [](const Derived& d) {
-    int k = 0;
-    for (const auto& w : d.warnings) k += w.find("resolved stones with TRT") != std::string::npos;
-    return k;
-  };
+  const auto warned = [](const Derived& d) { return countWarnings(d, "resolved stones with TRT"); };
   const std::vector<std::string> fine = {"lattice.dx_m=0.009375", "lattice.stability_limit=warn"};
   auto with = [&](std::vector<std::string> more) {
     more.insert(more.end(), fine.begin(), fine.end());
@@ -185,6 +180,10 @@ TEST(Derived, ResolvedStoneWithTrtNearHalfWarns) {
   };
   EXPECT_EQ(warned(deriveFrom(resolved, with({"lattice.collision=trt"}))), 1);
   EXPECT_EQ(warned(deriveFrom(resolved, with({}))), 0);
+  std::string unresolved = resolved;  // the same stone on the unresolved route: no such warning
+  unresolved.replace(unresolved.find("route = \"resolved\""), std::string("route = \"resolved\"").size(),
+                     "route = \"unresolved\"");
+  EXPECT_EQ(warned(deriveFrom(unresolved, with({"lattice.collision=trt"}))), 0);
   std::string viscous = resolved;
   const std::size_t from = viscous.find("rheology = \"power_law\""), to = viscous.find("[domain]");
   viscous.replace(from, to - from, "rheology = \"newtonian\"\nviscosity_Pa_s = 5.0\n");  // tau 0.524
