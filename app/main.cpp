@@ -45,9 +45,10 @@ namespace {
 // (2 s more) separate the cost per step from the cost per run (the first and the final output):
 // total = set-up + per run + steps x per step.
 struct RunTimeEstimate {
-  double setupSeconds = 0.0, perRunSeconds = 0.0, stepSeconds = 0.0, totalSeconds = 0.0;
+  double setupSeconds = 0.0, perRunSeconds = 0.0, stepSeconds = 0.0;
   std::int64_t probeSteps = 0;
   std::size_t fluidCells = 0;
+  double seconds(double steps) const { return setupSeconds + perRunSeconds + stepSeconds * steps; }
 };
 
 RunTimeEstimate estimateRunTime(const coupling::Scene& s, const coupling::Derived& d) {
@@ -79,7 +80,6 @@ RunTimeEstimate estimateRunTime(const coupling::Scene& s, const coupling::Derive
     if (t - t1 >= 2.0 || n == d.steps) break;
   }
   fs::remove_all(scratch);
-  e.totalSeconds = e.setupSeconds + e.perRunSeconds + e.stepSeconds * double(d.steps);
   return e;
 }
 
@@ -123,7 +123,7 @@ int check(const coupling::Scene& s) {
   const RunTimeEstimate e = estimateRunTime(s, d);
   std::printf("run time         ~%.3g s (set-up %.3g s + per run %.3g s + %lld steps x %.3g ms, probed here on the "
               "scene's first 10 and %lld steps; %.2f MLUPS over the fluid cells)\n",
-              e.totalSeconds, e.setupSeconds, e.perRunSeconds, (long long)d.steps, e.stepSeconds * 1e3,
+              e.seconds(double(d.steps)), e.setupSeconds, e.perRunSeconds, (long long)d.steps, e.stepSeconds * 1e3,
               (long long)e.probeSteps, double(e.fluidCells) / e.stepSeconds / 1e6);
   if (s.stones.enabled) {
     std::printf("stones           %.0f of d = %g m (%.3g cells), rho %g kg/m^3, on a screen at %g m\n", d.stoneCount,
@@ -141,7 +141,7 @@ int check(const coupling::Scene& s) {
                   "an upper bound", s.stopDelay_s, coupling::pickUpName(s.stones.single()), s.endTime_s);
       if (pe.stop_s)
         std::printf("; expected end near t = %.4g s, ~%.3g s of run time", *pe.stop_s,
-                    e.setupSeconds + e.perRunSeconds + e.stepSeconds * std::ceil(*pe.stop_s / d.units.dt));
+                    e.seconds(std::ceil(*pe.stop_s / d.units.dt)));
       std::printf("\n");
     }
     if (s.coupling.resolved) {
