@@ -58,6 +58,10 @@ void World::setExternalForce(std::size_t i, const Eigen::Vector3d& force,
   particles_.externalTorque.at(i) = torque;
 }
 
+void World::clearExternalImpulse() {
+  std::fill(particles_.externalImpulse.begin(), particles_.externalImpulse.end(), Eigen::Vector3d::Zero());
+}
+
 void World::setVelocity(std::size_t i, const Eigen::Vector3d& v, const Eigen::Vector3d& w) {
   particles_.velocity.at(i) = v;
   particles_.angularVelocity.at(i) = w;
@@ -79,6 +83,8 @@ void World::step(double dt) {
 void World::beginStep(double dt) {
   requireStableTimeStep(dt, minRayleigh_s_, config_.time_step_safety);
   if (!forcesValid_) computeForces(dt);
+  auto& p = particles_;
+  for (std::size_t i = 0; i < p.size(); ++i) p.externalImpulse[i] += p.externalForce[i] * dt;
   verlet::kick(particles_, config_.gravity_m_s2, 0.5 * dt);
   verlet::drift(particles_, dt);
   time_ += dt;
@@ -116,7 +122,7 @@ std::size_t World::addCopy(const StoneCopy& c, bool ghost) {
   particles_.mass[i] = c.mass_kg;  // the owner's values, bit for bit
   particles_.inertia[i] = c.inertia_kg_m2;
   overwriteMotion(i, c);
-  setExternalForce(i, c.external_force_N, c.external_torque_Nm);
+  adoptLoads(i, c);
   appendGhostFlag(ghost);
   minRayleigh_s_ = std::min(minRayleigh_s_, rayleighTime(i));
   contactsDirty_ = true;
@@ -126,7 +132,8 @@ std::size_t World::addCopy(const StoneCopy& c, bool ghost) {
 StoneCopy World::copyOf(std::size_t i) const {
   const auto& p = particles_;
   return {p.id[i],       p.radius[i],         p.mass[i],          p.inertia[i],        p.position[i], p.velocity[i],
-          p.angularVelocity[i], p.orientation[i], p.material[i], p.externalForce[i], p.externalTorque[i]};
+          p.angularVelocity[i], p.orientation[i], p.material[i], p.externalForce[i], p.externalTorque[i],
+          p.externalImpulse[i]};
 }
 
 void World::overwriteMotion(std::size_t i, const StoneCopy& owner) {
@@ -134,6 +141,11 @@ void World::overwriteMotion(std::size_t i, const StoneCopy& owner) {
   particles_.velocity[i] = owner.velocity_m_s;
   particles_.angularVelocity[i] = owner.angular_velocity_rad_s;
   particles_.orientation[i] = owner.orientation;
+}
+
+void World::adoptLoads(std::size_t i, const StoneCopy& owner) {
+  setExternalForce(i, owner.external_force_N, owner.external_torque_Nm);
+  particles_.externalImpulse[i] = owner.external_impulse_Ns;
 }
 
 void World::eraseStones(const std::vector<char>& remove) {
@@ -148,19 +160,29 @@ void World::splitBookkeeping(double insertedMass_kg, bool keepsPast) {
   collisions_.total = collisions_.in_window = 0;
 }
 
-std::vector<StoneContactRecord> World::stoneContactsOf(std::int64_t id) const {
+std::vector<StoneContactRecord> World::touchingStoneContacts() const {
   std::vector<StoneContactRecord> r;
-  for (const auto& s : stonePairs_) {
-    const ContactKey k = key(s);
-    if (s.touching && (k.first == id || k.second == id)) r.push_back({k.first, k.second, s.state});
-  }
+  for (const auto& s : stonePairs_)
+    if (s.touching) r.push_back({key(s).first, key(s).second, s.state});
+  return r;
+}
+
+std::vector<WallContactRecord> World::touchingWallContacts() const {
+  std::vector<WallContactRecord> r;
+  for (const auto& s : wallSlots_)
+    if (s.touching) r.push_back({particles_.id[s.stone], s.wall, s.state});
+  return r;
+}
+
+std::vector<StoneContactRecord> World::stoneContactsOf(std::int64_t id) const {
+  auto r = touchingStoneContacts();
+  std::erase_if(r, [id](const StoneContactRecord& c) { return c.idA != id && c.idB != id; });
   return r;
 }
 
 std::vector<WallContactRecord> World::wallContactsOf(std::int64_t id) const {
-  std::vector<WallContactRecord> r;
-  for (const auto& s : wallSlots_)
-    if (s.touching && particles_.id[s.stone] == id) r.push_back({id, s.wall, s.state});
+  auto r = touchingWallContacts();
+  std::erase_if(r, [id](const WallContactRecord& c) { return c.id != id; });
   return r;
 }
 
@@ -420,10 +442,8 @@ WorldState World::exportState() const {
   st.next_id = nextId_;
   st.forces_valid = forcesValid_;
   st.particles = particles_;
-  for (const auto& s : stonePairs_)
-    if (s.touching) st.stoneContacts.push_back({key(s).first, key(s).second, s.state});
-  for (const auto& s : wallSlots_)
-    if (s.touching) st.wallContacts.push_back({particles_.id[s.stone], s.wall, s.state});
+  st.stoneContacts = touchingStoneContacts();
+  st.wallContacts = touchingWallContacts();
   st.collisions = collisions_;
   st.removal = removal_;
   return st;

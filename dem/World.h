@@ -33,6 +33,7 @@ struct StoneCopy {
   std::int32_t material = 0;
   Eigen::Vector3d external_force_N = Eigen::Vector3d::Zero();
   Eigen::Vector3d external_torque_Nm = Eigen::Vector3d::Zero();
+  Eigen::Vector3d external_impulse_Ns = Eigen::Vector3d::Zero();
 };
 
 struct StoneSpec {
@@ -64,12 +65,16 @@ class World {
   // (drag, pressure gradient, buoyancy) belong here; gravity is added by the DEM itself.
   void setExternalForce(std::size_t index, const Eigen::Vector3d& force_N,
                         const Eigen::Vector3d& torque_Nm = Eigen::Vector3d::Zero());
+  // Particles::externalImpulse: every step adds externalForce x dt (before the outlet removes
+  // stones); this sets it to zero (the coupling: at the start of its sub-steps).
+  void clearExternalImpulse();
   void setVelocity(std::size_t index, const Eigen::Vector3d& velocity_m_s,
                    const Eigen::Vector3d& angularVelocity_rad_s);
   const Particles& particles() const { return particles_; }
   const WorldConfig& config() const { return config_; }
   double time_s() const { return time_; }
   std::uint64_t stepCount() const { return step_; }
+  std::int64_t nextId() const { return nextId_; }  // the id the next stone added will get
   double stableTimeStep() const;  // time_step_safety x smallest Rayleigh time
 
   // --- bookkeeping ---
@@ -100,14 +105,19 @@ class World {
   void setGhost(std::size_t index, bool ghost) { ghost_[index] = ghost; }
   // Position, velocity, spin and orientation from the owner (the rest of a stone does not change).
   void overwriteMotion(std::size_t index, const StoneCopy& owner);
+  // External force, torque and impulse from the owner (a stone moving in, or a new copy).
+  void adoptLoads(std::size_t index, const StoneCopy& owner);
   // Removes the marked stones; the contacts of the others keep their history.
   void eraseStones(const std::vector<char>& remove);
   // When a whole World is split over ranks: this part counts `insertedMass_kg` as inserted, and
   // keeps the outlet log and the collision counts of the steps before the split only if
   // `keepsPast` (one part of the split does, so that the parts add up to the whole).
   void splitBookkeeping(double insertedMass_kg, bool keepsPast);
-  // The touching contacts of stone `id` with their history, and the replacement of all contacts of
-  // the stones `ids` by the ones their owner kept (stones moving in bring them).
+  // The touching contacts with their history (ghosts' included), those of stone `id`, and the
+  // replacement of all contacts of the stones `ids` by the ones their owner kept (stones moving
+  // in bring them).
+  std::vector<StoneContactRecord> touchingStoneContacts() const;
+  std::vector<WallContactRecord> touchingWallContacts() const;
   std::vector<StoneContactRecord> stoneContactsOf(std::int64_t id) const;
   std::vector<WallContactRecord> wallContactsOf(std::int64_t id) const;
   void replaceContactsOf(const std::vector<std::int64_t>& ids, const std::vector<StoneContactRecord>& stones,

@@ -44,6 +44,7 @@ UnresolvedParams unresolvedParams(const Scene& s, const Derived& d) {
   p.fluidDensity_kg_m3 = s.fluid.density_kg_m3;
   p.gravity_m_s2 = Eigen::Vector3d(0.0, 0.0, -kGravity_m_s2);
   p.subcycles = s.coupling.demSubsteps;
+  p.demSlabs = s.coupling.demSlabs;
   p.forces.drag = s.coupling.drag == "gidaspow" ? DragLaw::Gidaspow
                   : s.coupling.drag == "table"  ? DragLaw::Table
                   : s.coupling.drag == "ganser" ? DragLaw::Ganser
@@ -348,6 +349,8 @@ void Simulation::writeSummary(const RunResult& r) {
             {"transport_substeps", st.subSteps}};
   }
   const double clamped = coupling_ ? sumOverBlocks(double(coupling_->voidFraction().clampedCells())) : 0.0;
+  // Stones that changed rank in the DEM sub-steps (coupling.dem_decomposition = "slabs").
+  const double slabMoves = coupling_ ? sumOverBlocks(double(coupling_->stonesMoved())) : 0.0;
   if (!root()) return;
   const auto& d = derived_;
   const auto& n = d.cells;
@@ -400,6 +403,7 @@ void Simulation::writeSummary(const RunResult& r) {
                               {"inserted_mass_kg", stones_->world().removal().inserted_mass_kg},
                               {"route", resolved_ ? "resolved" : "unresolved"},
                               {"dem_substeps", resolved_ ? resolved_->subcycles() : coupling_->subcycles()},
+                              {"dem_decomposition", scene_.coupling.demSlabs && blocks() > 1 ? "slabs" : "replicated"},
                               {"dem_dt_s", derived_.units.dt / (resolved_ ? resolved_->subcycles() : coupling_->subcycles())},
                               {"dem_stable_dt_s", stones_->world().stableTimeStep()},
                               {"settle_time_s", stones_->settleTime_s()},
@@ -409,6 +413,7 @@ void Simulation::writeSummary(const RunResult& r) {
     results["residual_mass_fraction"] = s.residualMassFraction;
     results["collisions_total"] = s.collisions;
     if (coupling_) results["cells_at_void_fraction_minimum"] = std::llround(clamped);
+    if (scene_.coupling.demSlabs && blocks() > 1) results["dem_slab_moves"] = std::llround(slabMoves);
     results["pickup"] = pickUpJson();
   }
   if (!rans.is_null()) results["rans"] = rans;

@@ -78,6 +78,9 @@ struct CouplingSettings {
   double kernelRadiusFactor = 3.0;        // coupling.kernel_radius_factor (x stone radius)
   double voidFractionMin = 0.05;          // coupling.void_fraction_min
   int demSubsteps = 0;                    // coupling.dem_substeps (0: as few as the DEM allows)
+  // coupling.dem_decomposition = "replicated" | "slabs": under ballast-mpi, every rank integrates
+  // every stone, or only those of its slab of the pipe (unresolved route; same results)
+  bool demSlabs = false;
 };
 
 // [rans]: Reynolds-averaged turbulence (k-epsilon); exclusive with les.enabled.

@@ -2,9 +2,11 @@
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
 #include <stdexcept>
 #include <string>
 
+#include "coupling/parallel/StoneSlabsOverPlanes.h"
 #include "coupling/unresolved/forces/Lift.h"
 #include "coupling/unresolved/forces/SelfInducedVelocity.h"
 #include "coupling/unresolved/forces/TurbulentDispersion.h"
@@ -25,6 +27,14 @@ UnresolvedCoupling::UnresolvedCoupling(lbm::Fluid& fluid, dem::World& world, Unr
   if (p_.dx_m <= 0.0 || p_.dt_s <= 0.0) throw std::invalid_argument("unresolved coupling: dx and dt must be > 0");
   if (p_.forces.turbulentDispersion && !fluid_.rans())
     throw std::invalid_argument("unresolved coupling: turbulent dispersion needs the fluid's k-epsilon");
+  if (p_.demSlabs && blocks_ && blocks_->blockCount() > 1) {
+    if (blocks_->linked(0, 0) || blocks_->linked(0, 1) || blocks_->linked(1, 0) || blocks_->linked(1, 1))
+      throw std::invalid_argument("unresolved coupling: DEM slabs need the fluid split along the pipe axis (z) alone");
+    slabs_ = std::make_shared<StoneSlabsOverPlanes>(blocks_);
+    // The slabs follow the blocks along z (the plane exchange's neighbours): this block's place.
+    const std::vector<double> lows = blocks_->gatherOverBlocks({double(fluid_.block().origin[2])});
+    for (double z : lows) slabIndex_ += z < double(fluid_.block().origin[2]) ? 1 : 0;
+  }
   subcycles_ = p_.subcycles > 0 ? p_.subcycles : int(std::ceil(p_.dt_s / world_.stableTimeStep()));
   if (p_.dt_s / subcycles_ > world_.stableTimeStep())
     throw std::invalid_argument("unresolved coupling: dt_fluid / subcycles = " + std::to_string(p_.dt_s / subcycles_) +
@@ -344,42 +354,93 @@ void UnresolvedCoupling::implicitDragOnStones() {
   }
 }
 
-// DEM sub-steps with forces re-evaluated from the stone's current velocity. Stones leaving at the
-// outlet during the sub-steps are followed by id.
+// The loads of one DEM sub-step on the stones `dem` integrates (a slab's ghosts are its
+// neighbours' business): drag re-evaluated from the stone's current velocity, lifts, and the
+// step's constant part body_ (buoyancy, convection). k: the stone's index at the step's start.
+void UnresolvedCoupling::setSubstepLoads(dem::World& dem, const std::vector<std::int64_t>& idsAtStart) const {
+  const auto& P = dem.particles();
+  for (std::size_t i = 0; i < P.size(); ++i) {
+    if (dem.isGhost(i)) continue;
+    const std::size_t k = std::size_t(std::lower_bound(idsAtStart.begin(), idsAtStart.end(), P.id[i]) - idsAtStart.begin());
+    const StoneKinematics kin{P.velocity[i], P.angularVelocity[i], 2.0 * P.radius[i]};
+    Eigen::Vector3d T;
+    const Eigen::Vector3d F = beta_[k] * (uNew_[k] + seen_[k] - kin.velocity) + lifts(local_[k], kin, &T);
+    dem.setExternalForce(i, F + body_[k], T);
+  }
+}
+
+// This block's slab of the pipe axis for the DEM sub-steps. Its faces split the stones into about
+// equal counts by height (a bed at the pipe bottom lies in the lowest blocks' cells, so slabs following
+// the fluid blocks would leave the DEM to one rank), each inner slab at least `halo_m` thick;
+// every block holds every stone's position here, so all find the same faces.
+dem::Slab UnresolvedCoupling::slab(double halo_m) const {
+  std::vector<double> z;
+  for (const Eigen::Vector3d& x : world_.particles().position) z.push_back(x.z());
+  std::sort(z.begin(), z.end());
+  const std::size_t n = z.size(), slabs = std::size_t(blocks_->blockCount());
+  std::vector<double> face(slabs + 1);
+  face[0] = -std::numeric_limits<double>::infinity();  // the lowest and the highest slab own all beyond
+  face[slabs] = std::numeric_limits<double>::infinity();
+  for (std::size_t k = 1; k < slabs; ++k) {
+    face[k] = 0.0;
+    if (n > 1) {  // midway across the widest gap within n / 16 slabs stones of the k-th quantile (between layers of a bed)
+      const std::size_t q = n * k / slabs, w = std::max<std::size_t>(1, n / (16 * slabs));
+      std::size_t best = std::clamp<std::size_t>(q, 1, n - 1);
+      for (std::size_t i = std::max<std::size_t>(1, q > w ? q - w : 1); i <= std::min(n - 1, q + w); ++i)
+        if (z[i] - z[i - 1] > z[best] - z[best - 1]) best = i;
+      face[k] = 0.5 * (z[best - 1] + z[best]);
+    }
+    if (k >= 2) face[k] = std::max(face[k], face[k - 1] + 1.01 * halo_m);  // 1 %: above the round-off
+  }
+  return {face[slabIndex_], face[slabIndex_ + 1]};
+}
+
+// The reach of a contact of a stone in the slab, the distance within which its neighbours are held.
+double UnresolvedCoupling::slabHalo_m() const {
+  double rMax = 0.0;
+  for (double r : world_.particles().radius) rMax = std::max(rMax, r);
+  return 2.0 * rMax + world_.config().neighbor_skin_m;
+}
+
+// DEM sub-steps; the mean load of each over them (drag + lifts) is its impulse / dt_fluid less
+// the constant part. Stones are followed by id: through the outlet's removals, and with slabs
+// through their moves between blocks. With slabs each block integrates the stones of its slab
+// and gets the others' state back after the sub-steps (dem/parallel/DistributedWorld.h).
 void UnresolvedCoupling::subcycle() {
   const auto& P = world_.particles();
-  const std::size_t n0 = P.size();
-  std::vector<Eigen::Vector3d> received(n0, Eigen::Vector3d::Zero());
-  dem::IndexAtStart original(P);
-  const double dt = p_.dt_s / subcycles_;
-  for (int s = 0; s < subcycles_; ++s) {
-    for (std::size_t i = 0; i < P.size(); ++i) {
-      const std::size_t k = original[i];
-      const LocalFluid& f = local_[k];
-      const StoneKinematics kin{P.velocity[i], P.angularVelocity[i], 2.0 * P.radius[i]};
-      Eigen::Vector3d T;
-      Eigen::Vector3d F = beta_[k] * (uNew_[k] + seen_[k] - kin.velocity) + lifts(f, kin, &T);
-      received[k] += F / subcycles_;
-      const double V = M_PI / 6.0 * std::pow(kin.diameter_m, 3);
-      if (p_.forces.buoyancy) F -= V * f.density_kg_m3 * p_.gravity_m_s2;
-      if (p_.forces.convection) F += V * f.density_kg_m3 * f.convection;
-      world_.setExternalForce(i, F, T);
-    }
-    world_.step(dt);
-    original.follow(P);
+  const std::vector<std::int64_t> ids = P.id;
+  if (!std::is_sorted(ids.begin(), ids.end()))
+    throw std::logic_error("unresolved coupling: the stones are not in id order");
+  body_.assign(ids.size(), Eigen::Vector3d::Zero());
+  for (std::size_t k = 0; k < ids.size(); ++k) {
+    const double V = M_PI / 6.0 * std::pow(2.0 * P.radius[k], 3);
+    if (p_.forces.buoyancy) body_[k] -= V * local_[k].density_kg_m3 * p_.gravity_m_s2;
+    if (p_.forces.convection) body_[k] += V * local_[k].density_kg_m3 * local_[k].convection;
   }
-  // What each stone received beyond what the fluid gave (lifts at the step's start, implicit drag).
+  world_.clearExternalImpulse();
+  const double dt = p_.dt_s / subcycles_;
+  if (slabs_) {
+    dem::World part = world_;
+    const double halo = slabHalo_m();
+    dem::DistributedWorld d(part, slab(halo), halo, slabs_);
+    for (int s = 0; s < subcycles_; ++s) setSubstepLoads(part, ids), d.step(dt);
+    dem::joinSlabs(world_, blocks_->gatherOverBlocks(d.ownedPiece()));
+    stonesMoved_ += d.traffic().moved;
+  } else {
+    for (int s = 0; s < subcycles_; ++s) setSubstepLoads(world_, ids), world_.step(dt);
+  }
+  // What each stone received beyond what the fluid gave (lifts at the step's start, implicit
+  // drag); stones that left at the outlet during the sub-steps are in neither sum.
   balance_ = ExchangeBalance{Eigen::Vector3d::Zero(), Eigen::Vector3d::Zero(), Eigen::Vector3d::Zero(),
                              balance_.pressureCorrection};
-  for (std::size_t k = 0; k < n0; ++k) {
-    balance_.toStones += received[k];
-    balance_.fromFluid += explicit_[k] + implicit_[k];
-  }
   pending_.assign(P.size(), Eigen::Vector3d::Zero());
   std::vector<Eigen::Vector3d> seen(P.size());
   for (std::size_t i = 0; i < P.size(); ++i) {
-    const std::size_t k = original[i];
-    pending_[i] = received[k] - liftsAtStart_[k] - implicit_[k];
+    const std::size_t k = std::size_t(std::lower_bound(ids.begin(), ids.end(), P.id[i]) - ids.begin());
+    const Eigen::Vector3d received = P.externalImpulse[i] / p_.dt_s - body_[k];
+    balance_.toStones += received;
+    balance_.fromFluid += explicit_[k] + implicit_[k];
+    pending_[i] = received - liftsAtStart_[k] - implicit_[k];
     balance_.pending += pending_[i];
     seen[i] = seen_[k];
   }

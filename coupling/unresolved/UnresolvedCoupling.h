@@ -36,6 +36,7 @@
 #include "coupling/unresolved/mapping/FootprintSums.h"
 #include "coupling/unresolved/mapping/VoidFraction.h"
 #include "dem/World.h"
+#include "dem/parallel/DistributedWorld.h"
 #include "lbm/Fluid.h"
 #include "lbm/grid/Halo.h"
 
@@ -72,11 +73,19 @@ struct UnresolvedParams {
   UnresolvedForces forces;
   VoidFractionParams voidFraction;
   Rheology rheology;  // read with a power law only: Newtonian fluids use the cells' viscosity
+  // coupling.dem_decomposition = "slabs": on several blocks (a pipe split along z alone, not
+  // periodic along it) each block integrates the sub-steps of the stones in its slab only
+  // (dem/parallel/DistributedWorld.h; the slabs hold equal stone counts, in the blocks' order),
+  // and all get the whole World back after them. The results are those of one World, bit for
+  // bit. false, or one block: every block integrates every stone.
+  bool demSlabs = false;
   std::uint64_t seed = 1;  // of the turbulent dispersion's deviates
 };
 
 // Momentum exchanged in the last step, N (force on the stones; the fluid received minus it).
 struct ExchangeBalance {
+  // Over the stones still there after the sub-steps (those that left at the outlet in them are in
+  // neither of the first three):
   Eigen::Vector3d toStones = Eigen::Vector3d::Zero();       // mean over the sub-steps, drag + lifts
   Eigen::Vector3d fromFluid = Eigen::Vector3d::Zero();      // explicit + implicit, as the fluid applied it
   Eigen::Vector3d pending = Eigen::Vector3d::Zero();        // deferred to the next step
@@ -90,7 +99,7 @@ class UnresolvedCoupling {
   // block holds all the stones (a replicated DEM, docs/scaling.md): each maps them onto its own
   // cells, the per-stone sums over the cells are made over all blocks, bit for bit as on one
   // block (mapping/FootprintSums.h), and every block integrates the same stones with the same
-  // loads. Every call is then collective.
+  // loads, or with UnresolvedParams::demSlabs only those of its slab. Every call is then collective.
   UnresolvedCoupling(lbm::Fluid& fluid, dem::World& world, UnresolvedParams params);
 
   // Fluid at rest, eps from the stones' current positions.
@@ -109,6 +118,8 @@ class UnresolvedCoupling {
   std::vector<double> exportState() const;
   void importState(const std::vector<double>& state);
   int subcycles() const { return subcycles_; }
+  // With DEM slabs: the stones that moved into this block's slab during the sub-steps, so far.
+  std::uint64_t stonesMoved() const { return stonesMoved_; }
 
  private:
   void mapVoidFraction(bool placing);
@@ -116,6 +127,9 @@ class UnresolvedCoupling {
   void writeFluidFields();
   void implicitDragOnStones();
   void subcycle();
+  void setSubstepLoads(dem::World& dem, const std::vector<std::int64_t>& idsAtStart) const;
+  dem::Slab slab(double halo_m) const;
+  double slabHalo_m() const;
   // Values fluidAt gives per cell: 12, and k and eps with turbulent dispersion.
   std::size_t sampled() const { return p_.forces.turbulentDispersion ? 14 : 12; }
   void localFluidOfCells();
@@ -146,6 +160,7 @@ class UnresolvedCoupling {
   // reaction the fluid got, drag the fluid applied, new footprint-mean fluid velocity.
   std::vector<double> beta_;
   std::vector<Eigen::Vector3d> explicit_, implicit_, uNew_, liftsAtStart_;
+  std::vector<Eigen::Vector3d> body_;     // buoyancy + convection of each stone, constant over the sub-steps
   std::vector<Eigen::Vector3d> pending_;  // per stone, in the order after the last step
   std::vector<Eigen::Vector3d> seen_;     // turbulent dispersion's u' (m/s), in the same order
   // Per cell, where need_: the interstitial velocity, density, shear rate and apparent viscosity
@@ -158,6 +173,9 @@ class UnresolvedCoupling {
   std::vector<double> cellFluid_;    // fluidAt of each footprint cell
   ExchangeBalance balance_;
   int subcycles_ = 1;
+  std::shared_ptr<dem::SlabExchange> slabs_;  // null: every block integrates every stone
+  std::size_t slabIndex_ = 0;                 // blocks below this one along z
+  std::uint64_t stonesMoved_ = 0;
 };
 
 }  // namespace ballast::coupling

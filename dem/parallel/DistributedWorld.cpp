@@ -13,8 +13,8 @@ namespace {
 
 // A message to one neighbour, doubles only (ids, counts and wall indices are exact below 2^53):
 //   [ghost count, ghosts..., moving count, (stone, pair count, pairs..., wall count, walls...)...]
-// a stone 24 values (StoneCopy in declaration order, the quaternion as w x y z), a contact 8.
-constexpr std::size_t kStoneValues = 24, kContactValues = 8;
+// a stone 27 values (StoneCopy in declaration order, the quaternion as w x y z), a contact 8.
+constexpr std::size_t kStoneValues = 27, kContactValues = 8;
 
 struct Message {
   std::vector<double> ghosts, moving;
@@ -30,14 +30,21 @@ struct Message {
 
 void put(std::vector<double>& m, const Eigen::Vector3d& v) { m.insert(m.end(), {v.x(), v.y(), v.z()}); }
 
+void put(std::vector<double>& m, double v) { m.push_back(v); }
+void put(std::vector<double>& m, std::int64_t v) { m.push_back(double(v)); }
+void put(std::vector<double>& m, std::int32_t v) { m.push_back(double(v)); }
+void put(std::vector<double>& m, const Eigen::Quaterniond& q) { m.insert(m.end(), {q.w(), q.x(), q.y(), q.z()}); }
+
 void put(std::vector<double>& m, const StoneCopy& s) {
   m.insert(m.end(), {double(s.id), s.radius_m, s.mass_kg, s.inertia_kg_m2});
   put(m, s.position_m);
   put(m, s.velocity_m_s);
   put(m, s.angular_velocity_rad_s);
-  m.insert(m.end(), {s.orientation.w(), s.orientation.x(), s.orientation.y(), s.orientation.z(), double(s.material)});
+  put(m, s.orientation);
+  m.push_back(double(s.material));
   put(m, s.external_force_N);
   put(m, s.external_torque_Nm);
+  put(m, s.external_impulse_Ns);
 }
 
 void put(std::vector<double>& m, std::int64_t a, std::int64_t b, const ContactState& c) {
@@ -48,16 +55,16 @@ void put(std::vector<double>& m, std::int64_t a, std::int64_t b, const ContactSt
 
 class Reader {
  public:
-  explicit Reader(const std::vector<double>& m) : m_(m) {}
+  explicit Reader(const std::vector<double>& m, std::size_t at = 0) : m_(m), k_(at) {}
   double next() {
-    if (k_ >= m_.size()) throw std::runtime_error("DistributedWorld: a neighbour's message ended early");
+    if (k_ >= m_.size()) throw std::runtime_error("DistributedWorld: a slab's message ended early");
     return m_[k_++];
   }
   // A count of items of at least `itemSize` values each, checked against what is left.
   std::size_t count(std::size_t itemSize) {
     const double n = next();
     if (!(n >= 0.0 && n == std::floor(n) && n * double(itemSize) <= double(m_.size() - k_)))
-      throw std::runtime_error("DistributedWorld: a neighbour's message holds a bad count " + std::to_string(n));
+      throw std::runtime_error("DistributedWorld: a slab's message holds a bad count " + std::to_string(n));
     return std::size_t(n);
   }
   Eigen::Vector3d vector() {
@@ -69,10 +76,9 @@ class Reader {
     s.id = std::int64_t(next());
     s.radius_m = next(), s.mass_kg = next(), s.inertia_kg_m2 = next();
     s.position_m = vector(), s.velocity_m_s = vector(), s.angular_velocity_rad_s = vector();
-    const double w = next(), x = next(), y = next(), z = next();
-    s.orientation = Eigen::Quaterniond(w, x, y, z);
+    read(s.orientation);
     s.material = std::int32_t(next());
-    s.external_force_N = vector(), s.external_torque_Nm = vector();
+    s.external_force_N = vector(), s.external_torque_Nm = vector(), s.external_impulse_Ns = vector();
     return s;
   }
   ContactState contact() {
@@ -82,10 +88,24 @@ class Reader {
     return c;
   }
   bool done() const { return k_ == m_.size(); }
+  // Passes over n values (checked) and returns where they start.
+  std::size_t skip(std::size_t n) {
+    if (n > m_.size() - k_) throw std::runtime_error("DistributedWorld: a slab's message ended early");
+    k_ += n;
+    return k_ - n;
+  }
+  void read(double& v) { v = next(); }
+  void read(std::int64_t& v) { v = std::int64_t(next()); }
+  void read(std::int32_t& v) { v = std::int32_t(next()); }
+  void read(Eigen::Vector3d& v) { v = vector(); }
+  void read(Eigen::Quaterniond& q) {
+    const double w = next(), x = next(), y = next(), z = next();
+    q = Eigen::Quaterniond(w, x, y, z);
+  }
 
  private:
   const std::vector<double>& m_;
-  std::size_t k_ = 0;
+  std::size_t k_;
 };
 
 // What both neighbours sent this step.
@@ -113,6 +133,21 @@ struct Arrivals {
     if (!r.done()) throw std::runtime_error("DistributedWorld: a neighbour's message is longer than its counts");
   }
 };
+
+// Values of one stone's row in a piece: every per-stone array of Particles, in forEachArray's order.
+template <class T>
+constexpr std::size_t valuesOf() {
+  if constexpr (std::is_same_v<T, Eigen::Vector3d>) return 3;
+  else if constexpr (std::is_same_v<T, Eigen::Quaterniond>) return 4;
+  else return 1;
+}
+
+std::size_t rowValues() {
+  Particles none;
+  std::size_t n = 0;
+  Particles::forEachArray(none, [&](const char*, const auto& a) { n += valuesOf<typename std::decay_t<decltype(a)>::value_type>(); });
+  return n;
+}
 
 }  // namespace
 
@@ -148,6 +183,9 @@ DistributedWorld::DistributedWorld(World& world, Slab slab, double halo_m, std::
   const bool lowest = !neighbours_->linked(SlabExchange::Below);
   world_.splitBookkeeping(owned_kg + (lowest ? world_.removal().inserted_mass_kg - present_kg : 0.0), lowest);
   world_.eraseStones(drop);
+  logAtSplit_ = world_.removal().log.size();
+  collisionsAtSplit_ = world_.collisions().total;
+  windowAtSplit_ = world_.collisions().in_window;
 }
 
 bool DistributedWorld::owns(double z) const {
@@ -244,13 +282,91 @@ void DistributedWorld::exchange() {
       throw std::logic_error("DistributedWorld: stone " + std::to_string(s.id) + " moved in without being a ghost here "
                              "(it crossed the halo of " + std::to_string(halo_m_) + " m in one step)");
     world_.overwriteMotion(*i, s);
-    world_.setExternalForce(*i, s.external_force_N, s.external_torque_Nm);
+    world_.adoptLoads(*i, s);
     world_.setGhost(*i, false);
     ids.push_back(s.id);
   }
   world_.replaceContactsOf(ids, in.pairs, in.walls);
   traffic_.moved += in.moving.size();
   traffic_.contactRecords += in.pairs.size() + in.walls.size();
+}
+
+// [time, step, next id, started collisions since the split (total, in the window),
+//  stone count, rows..., pair count, (idA, idB, contact)..., wall count, (id, wall, contact)...,
+//  log count, (time, id, mass)...]
+std::vector<double> DistributedWorld::ownedPiece() const {
+  const Particles& p = world_.particles();
+  std::vector<double> m{world_.time_s(), double(world_.stepCount()), double(world_.nextId()),
+                        double(world_.collisions().total - collisionsAtSplit_),
+                        double(world_.collisions().in_window - windowAtSplit_), double(ownedCount())};
+  std::unordered_set<std::int64_t> owned;
+  for (std::size_t i = 0; i < p.size(); ++i) {
+    if (world_.isGhost(i)) continue;
+    owned.insert(p.id[i]);
+    Particles::forEachArray(p, [&](const char*, const auto& a) { put(m, a[i]); });
+  }
+  std::vector<StoneContactRecord> pairs = world_.touchingStoneContacts();
+  std::erase_if(pairs, [&](const StoneContactRecord& c) { return !owned.count(c.idA); });  // evaluated from the lower id
+  m.push_back(double(pairs.size()));
+  for (const auto& c : pairs) put(m, c.idA, c.idB, c.state);
+  std::vector<WallContactRecord> walls = world_.touchingWallContacts();
+  std::erase_if(walls, [&](const WallContactRecord& c) { return !owned.count(c.id); });
+  m.push_back(double(walls.size()));
+  for (const auto& c : walls) put(m, c.id, c.wall, c.state);
+  const auto& log = world_.removal().log;
+  m.push_back(double(log.size() - logAtSplit_));
+  for (std::size_t k = logAtSplit_; k < log.size(); ++k) m.insert(m.end(), {log[k].time_s, double(log[k].id), log[k].mass_kg});
+  return m;
+}
+
+void joinSlabs(World& whole, const std::vector<double>& pieces) {
+  const std::vector<std::int64_t>& ids = whole.particles().id;
+  if (!std::is_sorted(ids.begin(), ids.end()))
+    throw std::logic_error("joinSlabs: the whole World's stones are not in id order");
+  WorldState st;
+  st.collisions = whole.collisions();
+  st.removal = whole.removal();
+  st.forces_valid = true;
+  std::vector<std::size_t> rows;  // where each stone's row starts in `pieces`
+  std::vector<RemovalRecord> logged;
+  Reader r(pieces);
+  for (bool first = true; !r.done(); first = false) {
+    const double time = r.next(), step = r.next(), nextId = r.next();
+    if (first) st.time_s = time, st.step = std::uint64_t(step), st.next_id = std::int64_t(nextId);
+    else if (time != st.time_s || std::uint64_t(step) != st.step)
+      throw std::runtime_error("joinSlabs: the slabs are at different steps");
+    st.collisions.total += std::uint64_t(r.next());
+    st.collisions.in_window += std::uint64_t(r.next());
+    for (std::size_t n = r.count(rowValues()); n > 0; --n) rows.push_back(r.skip(rowValues()));
+    for (std::size_t n = r.count(kContactValues); n > 0; --n) {
+      const auto a = std::int64_t(r.next()), b = std::int64_t(r.next());
+      st.stoneContacts.push_back({a, b, r.contact()});
+    }
+    for (std::size_t n = r.count(kContactValues); n > 0; --n) {
+      const auto id = std::int64_t(r.next());
+      const auto wall = std::int32_t(r.next());
+      st.wallContacts.push_back({id, wall, r.contact()});
+    }
+    for (std::size_t n = r.count(3); n > 0; --n) {
+      const double t = r.next();
+      const auto id = std::int64_t(r.next());
+      logged.push_back({t, id, r.next()});
+    }
+  }
+  // A row starts with the id (forEachArray's first array).
+  std::sort(rows.begin(), rows.end(), [&](std::size_t a, std::size_t b) { return pieces[a] < pieces[b]; });
+  for (std::size_t k = 0; k < rows.size(); ++k) {
+    if (k > 0 && pieces[rows[k]] == pieces[rows[k - 1]])
+      throw std::logic_error("joinSlabs: stone " + std::to_string(std::int64_t(pieces[rows[k]])) + " is in two pieces");
+    Reader row(pieces, rows[k]);
+    Particles::forEachArray(st.particles, [&](const char*, auto& a) { row.read(a.emplace_back()); });
+  }
+  // One World logs the stones of one step in index order, which is id order.
+  std::stable_sort(logged.begin(), logged.end(), [](const RemovalRecord& a, const RemovalRecord& b) {
+    return a.time_s < b.time_s || (a.time_s == b.time_s && a.id < b.id);
+  });
+  st.removal.log.insert(st.removal.log.end(), logged.begin(), logged.end());
+  whole.importState(st);
 }
 
 }  // namespace ballast::dem

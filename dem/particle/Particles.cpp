@@ -23,6 +23,7 @@ void Particles::appendSphere(std::int64_t newId, double radius_m, double density
   torque.push_back(zero);
   externalForce.push_back(zero);
   externalTorque.push_back(zero);
+  externalImpulse.push_back(zero);
   contactCount.push_back(0);
 }
 

@@ -31,6 +31,7 @@ struct Particles {
   std::vector<Eigen::Vector3d> torque;             // N m, sum of contact torques
   std::vector<Eigen::Vector3d> externalForce;      // N, set by the fluid coupling, persists
   std::vector<Eigen::Vector3d> externalTorque;     // N m, set by the fluid coupling, persists
+  std::vector<Eigen::Vector3d> externalImpulse;    // N s, sum of externalForce x dt since World::clearExternalImpulse
   std::vector<std::int32_t> contactCount;          // touching neighbours and walls
 
   std::size_t size() const { return id.size(); }
@@ -51,6 +52,7 @@ struct Particles {
     f("torque", p.torque);
     f("external_force", p.externalForce);
     f("external_torque", p.externalTorque);
+    f("external_impulse", p.externalImpulse);
     f("contact_count", p.contactCount);
   }
 

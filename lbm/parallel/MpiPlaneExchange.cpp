@@ -1,5 +1,6 @@
 #include "lbm/parallel/MpiPlaneExchange.h"
 
+#include <limits>
 #include <stdexcept>
 #include <string>
 
@@ -46,6 +47,23 @@ double MpiPlaneExchange::sumOverBlocks(double local) const {
 
 void MpiPlaneExchange::sumOverBlocks(std::vector<double>& values) const {
   if (!values.empty()) MPI_Allreduce(MPI_IN_PLACE, values.data(), int(values.size()), MPI_DOUBLE, MPI_SUM, cart_);
+}
+
+std::vector<double> MpiPlaneExchange::gatherOverBlocks(const std::vector<double>& mine) const {
+  const int blocks = blockCount();
+  std::vector<int> counts(std::size_t(blocks), 0), starts(std::size_t(blocks), 0);
+  const int n = int(mine.size());
+  MPI_Allgather(&n, 1, MPI_INT, counts.data(), 1, MPI_INT, cart_);
+  std::size_t total = 0;
+  for (int b = 0; b < blocks; ++b) {
+    if (total + std::size_t(counts[std::size_t(b)]) > std::size_t(std::numeric_limits<int>::max()))
+      throw std::runtime_error("MpiPlaneExchange::gatherOverBlocks: over 2^31 values");
+    starts[std::size_t(b)] = int(total);
+    total += std::size_t(counts[std::size_t(b)]);
+  }
+  std::vector<double> all(total);
+  MPI_Allgatherv(mine.data(), n, MPI_DOUBLE, all.data(), counts.data(), starts.data(), MPI_DOUBLE, cart_);
+  return all;
 }
 
 double MpiPlaneExchange::maxOverBlocks(double local) const {

@@ -34,6 +34,7 @@ class MpiPlaneExchange final : public PlaneExchange {
   double sumOverBlocks(double local) const override;
   double maxOverBlocks(double local) const override;
   void sumOverBlocks(std::vector<double>& values) const override;
+  std::vector<double> gatherOverBlocks(const std::vector<double>& mine) const override;
   int rank() const override { return rank_; }
   int blockCount() const override { return dims_[0] * dims_[1] * dims_[2]; }
   Block blockOf(int b, std::array<int, 3> cells) const override;

@@ -152,6 +152,17 @@ if(BALLAST_MPI AND PVPYTHON)
         --set stones.screen_height_m=0.13
       WORKING_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR})
   endforeach()
+  # The same with the DEM divided into slabs, one per rank (coupling.dem_decomposition = "slabs",
+  # dem/parallel/DistributedWorld.h), and a group of 12 stones touching on the screen: lifted
+  # through the faces at 0.15 m (2 ranks) and 0.16 m (4 ranks) they move between ranks in the DEM
+  # sub-steps with their contacts (17 moves on 4 ranks), and the results are still those of one
+  # World (mpi_run.sh checks that some moved).
+  foreach(np 2 4)
+    add_test(NAME ballast_stones_in_slabs_on_${np}_ranks
+      COMMAND ${mpi_run} ${PROJECT_SOURCE_DIR}/tests/coupling/run/tiny_stone_pipe.toml stones_slabs_run_${np} 0.2 0.4 ${np}
+        --set stones.screen_height_m=0.13 --set stones.count=12 --set coupling.dem_decomposition=slabs
+      WORKING_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR})
+  endforeach()
   # The tiny resolved pipe (tests/coupling/run/tiny_resolved_pipe.toml: three 15 mm stones resting
   # across the face between planes 23 and 24 of 48, lifted across it): the mapping onto the ghost
   # planes, the refill next to a face, the momentum exchange's per-plane sums and the gap
@@ -162,6 +173,7 @@ if(BALLAST_MPI AND PVPYTHON)
       WORKING_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR})
   endforeach()
   set_tests_properties(ballast_run_on_two_ranks ballast_stones_on_2_ranks ballast_stones_on_4_ranks
+    ballast_stones_in_slabs_on_2_ranks ballast_stones_in_slabs_on_4_ranks
     ballast_resolved_stones_on_2_ranks ballast_resolved_stones_on_4_ranks PROPERTIES
     LABELS "mpi;paraview" TIMEOUT 300
     ENVIRONMENT "OMP_NUM_THREADS=1;OMPI_ALLOW_RUN_AS_ROOT=1;OMPI_ALLOW_RUN_AS_ROOT_CONFIRM=1")

@@ -6,6 +6,7 @@ ballast_test(dem_unit_tests
     contact/test_damping_from_restitution.cpp
     contact/test_rolling.cpp
     integrate/test_energy.cpp
+    integrate/test_external_impulse.cpp
     integrate/test_time_step.cpp
     material/test_validation.cpp
     bookkeeping/test_insertion.cpp

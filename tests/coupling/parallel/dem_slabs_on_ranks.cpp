@@ -4,7 +4,8 @@
 // Reference: that World, exactly (the argument is in tests/dem/parallel/test_distributed_world.cpp,
 // which checks the same with threads): after 1500 steps every stone is owned by one rank, and its
 // position, velocity and spin are bit-identical; the outlet log, the started collisions and the
-// stones that moved add up over the ranks. Scenes: the stirred bed (stones crossing the faces in
+// stones that moved add up over the ranks; joined into one World (dem::joinSlabs over
+// MpiPlaneExchange::gatherOverBlocks), they are that World. Scenes: the stirred bed (stones crossing the faces in
 // a bed, five pushed out through the outlet) and the sticking pairs (Mindlin springs that must
 // move with their stones). Exit status 0 when both hold.
 #include "../../dem/parallel/SlabScenes.h"
@@ -56,6 +57,9 @@ int check(const char* name, dem::World (*scene)(), double zTop, int (*moves)(int
   const double collisions = planes->sumOverBlocks(double(mine.collisions().total));
   const double moved = planes->sumOverBlocks(double(slab.traffic().moved));
   const double records = planes->sumOverBlocks(double(slab.traffic().contactRecords));
+  // The slabs joined into one World again over MPI (dem::joinSlabs of every rank's piece).
+  dem::World joined = scene();
+  dem::joinSlabs(joined, planes->gatherOverBlocks(slab.ownedPiece()));
   if (rank != 0) return 0;
 
   for (int s = 0; s < kSteps; ++s) whole.step(dem::test::kDt);
@@ -78,6 +82,16 @@ int check(const char* name, dem::World (*scene)(), double zTop, int (*moves)(int
   if (removed != double(whole.removal().log.size()) || collisions != double(whole.collisions().total)) {
     std::printf("%s: outlet log %g, collisions %g over the ranks against %zu, %llu in one World\n", name, removed, collisions,
                 whole.removal().log.size(), static_cast<unsigned long long>(whole.collisions().total));
+    ++bad;
+  }
+  const dem::Particles& j = joined.particles();
+  const bool joinedSame = j.id == q.id && j.position == q.position && j.velocity == q.velocity &&
+                          j.angularVelocity == q.angularVelocity && j.force == q.force &&
+                          j.contactCount == q.contactCount && joined.touchingStoneContacts().size() ==
+                          whole.touchingStoneContacts().size() && joined.removal().log.size() == whole.removal().log.size() &&
+                          joined.collisions().total == whole.collisions().total;
+  if (!joinedSame) {
+    std::printf("%s: the slabs joined over the ranks differ from one World\n", name);
     ++bad;
   }
   const int expected = moves(ranks);

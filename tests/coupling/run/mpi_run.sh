@@ -1,7 +1,8 @@
 #!/bin/sh
 # `ballast run` on several MPI ranks (issue 8): the same scene run by plain `ballast` and by
 # `mpirun -np RANKS ballast-mpi` (the fluid split along the pipe axis; stones, when the scene has
-# them, held by every rank: a replicated DEM, coupling/unresolved/UnresolvedCoupling.h). The fluid
+# them, held by every rank: a replicated DEM, or with --set coupling.dem_decomposition=slabs each
+# rank integrating the stones of its slab, coupling/unresolved/UnresolvedCoupling.h). The fluid
 # fields and the stones at the last output are bit-identical (ParaView reads the .pvti of the
 # pieces and the stones' .vtp, check_ranks_run.py); so is every stone column of the series, while
 # the fluid's sums over the blocks agree to round-off (compare_ranks_series.py); a run on RANKS
@@ -24,5 +25,14 @@ fi
 grep -q "mpirun -np $ranks" "$work/refused.txt"
 cmp "$work/many/series.csv" "$work/restarted/series.csv"
 python3 "$here/compare_ranks_series.py" "$work/one/series.csv" "$work/many/series.csv"
+# With coupling.dem_decomposition = "slabs", stones must have changed rank in the DEM sub-steps
+# (summary.json's dem_slab_moves), or the moves were not tested.
+python3 - "$work/many/summary.json" <<'EOF'
+import json, sys
+r = json.load(open(sys.argv[1]))["results"]
+if "dem_slab_moves" in r:
+    if r["dem_slab_moves"] < 1: sys.exit("no stone changed rank in the DEM sub-steps")
+    print(f"{r['dem_slab_moves']} stone moves between the ranks' DEM slabs")
+EOF
 "$pvpython" "$here/../output/check_ranks_run.py" "$work/one" "$work/many" "$work/restarted"
 echo "$ranks ranks: fluid and stones bit-identical to one rank, series to round-off, restart bit for bit"

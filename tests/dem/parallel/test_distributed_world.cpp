@@ -15,6 +15,8 @@
 #include <gtest/gtest.h>
 #include <omp.h>
 
+#include <algorithm>
+#include <cmath>
 #include <map>
 #include <thread>
 
@@ -155,6 +157,101 @@ TEST(DistributedWorld, ReplacedContactsCarryTheirHistory) {
   EXPECT_EQ(a.particles().position, b.particles().position);
   EXPECT_EQ(a.particles().angularVelocity, b.particles().angularVelocity);
   EXPECT_NE(a.particles().position, c.particles().position);
+}
+
+// The coupling's pattern (coupling/unresolved/UnresolvedCoupling.cpp with dem_decomposition =
+// "slabs"): every fluid step the whole World is split into slabs, they run the sub-steps with
+// loads that depend on each owned stone's state, and joinSlabs makes the whole World again.
+// Reference: one World run with the same loads, exactly: every per-stone array (forces, contact
+// counts and the impulse of the loads, which moves with its stone, included), the touching
+// contacts with their history, the outlet log in its order and the collision counts. Each cycle
+// then continues from the joined World, so an error in it would grow.
+void setLoads(World& w, const std::map<std::int64_t, Eigen::Vector3d>& push) {
+  const Particles& p = w.particles();
+  for (std::size_t i = 0; i < p.size(); ++i)
+    if (!w.isGhost(i)) w.setExternalForce(i, push.at(p.id[i]) - 0.5 * p.mass[i] * p.velocity[i], 1e-6 * p.angularVelocity[i]);
+}
+
+std::vector<StoneContactRecord> sortedPairs(const WorldState& s) {
+  auto r = s.stoneContacts;
+  std::sort(r.begin(), r.end(), [](const auto& a, const auto& b) { return std::pair(a.idA, a.idB) < std::pair(b.idA, b.idB); });
+  return r;
+}
+
+std::vector<WallContactRecord> sortedWalls(const WorldState& s) {
+  auto r = s.wallContacts;
+  std::sort(r.begin(), r.end(), [](const auto& a, const auto& b) { return std::pair(a.id, a.wall) < std::pair(b.id, b.wall); });
+  return r;
+}
+
+void expectSameState(const World& joined, const World& one, int cycle) {
+  const WorldState a = joined.exportState(), b = one.exportState();
+  EXPECT_EQ(a.time_s, b.time_s);
+  EXPECT_EQ(a.step, b.step);
+  Particles::forEachArray(a.particles, [&](const char* name, const auto& array) {
+    Particles::forEachArray(b.particles, [&](const char* other, const auto& reference) {
+      if constexpr (std::is_same_v<decltype(array), decltype(reference)>) {
+        if (std::string(name) == other) {
+          EXPECT_TRUE(array == reference) << name << " after cycle " << cycle;
+        }
+      }
+    });
+  });
+  const auto pa = sortedPairs(a), pb = sortedPairs(b);
+  ASSERT_EQ(pa.size(), pb.size()) << "cycle " << cycle;
+  for (std::size_t k = 0; k < pa.size(); ++k) {
+    EXPECT_EQ(std::pair(pa[k].idA, pa[k].idB), std::pair(pb[k].idA, pb[k].idB));
+    EXPECT_EQ(pa[k].state.tangentialSpring, pb[k].state.tangentialSpring);
+    EXPECT_EQ(pa[k].state.rollingTorque, pb[k].state.rollingTorque);
+  }
+  const auto wa = sortedWalls(a), wb = sortedWalls(b);
+  ASSERT_EQ(wa.size(), wb.size()) << "cycle " << cycle;
+  for (std::size_t k = 0; k < wa.size(); ++k) EXPECT_EQ(wa[k].state.tangentialSpring, wb[k].state.tangentialSpring);
+  ASSERT_EQ(a.removal.log.size(), b.removal.log.size()) << "cycle " << cycle;
+  for (std::size_t k = 0; k < a.removal.log.size(); ++k) {
+    EXPECT_EQ(a.removal.log[k].id, b.removal.log[k].id);
+    EXPECT_EQ(a.removal.log[k].time_s, b.removal.log[k].time_s);
+  }
+  EXPECT_EQ(a.collisions.total, b.collisions.total);
+  EXPECT_EQ(a.collisions.in_window, b.collisions.in_window);
+  EXPECT_EQ(a.removal.inserted_mass_kg, b.removal.inserted_mass_kg);
+}
+
+TEST(DistributedWorld, SlabsJoinedEveryCycleAreTheWholeWorld) {
+  World joined = stirredBed(), one = stirredBed();
+  std::map<std::int64_t, Eigen::Vector3d> push;
+  for (std::size_t i = 0; i < one.particles().size(); ++i) push[one.particles().id[i]] = one.particles().externalForce[i];
+  const std::vector<double> faces{0.03, 0.06};
+  const int n = int(faces.size()) + 1;
+  std::size_t moved = 0;
+  for (int cycle = 0; cycle < 15; ++cycle) {
+    one.clearExternalImpulse(), joined.clearExternalImpulse();
+    for (int s = 0; s < 100; ++s) setLoads(one, push), one.step(kDt);
+    ThreadSlabs links(n);
+    std::vector<World> worlds(std::size_t(n), joined);
+    std::vector<std::vector<double>> pieces(static_cast<std::size_t>(n));
+    std::vector<std::size_t> movedBy(static_cast<std::size_t>(n), 0);
+    std::vector<std::thread> ranks;
+    for (int k = 0; k < n; ++k)
+      ranks.emplace_back([&, k] {
+        omp_set_num_threads(1);
+        const Slab slab{k == 0 ? -1.0 : faces[std::size_t(k) - 1], k + 1 == n ? 1.0 : faces[std::size_t(k)]};
+        DistributedWorld d(worlds[std::size_t(k)], slab, 0.025, links.end(k));
+        for (int s = 0; s < 100; ++s) setLoads(d.world(), push), d.step(kDt);
+        pieces[std::size_t(n - 1 - k)] = d.ownedPiece();  // any order of the pieces
+        movedBy[std::size_t(k)] = d.traffic().moved;
+      });
+    for (auto& t : ranks) t.join();
+    std::vector<double> all;
+    for (const auto& p : pieces) all.insert(all.end(), p.begin(), p.end());
+    joinSlabs(joined, all);
+    for (std::size_t m : movedBy) moved += m;
+    expectSameState(joined, one, cycle);
+    if (::testing::Test::HasFailure()) return;
+  }
+  EXPECT_GE(moved, 10u);
+  EXPECT_GE(one.removal().log.size(), 1u) << "the pushed stones should have left through the outlet";
+  EXPECT_GT(one.collisions().total, 0u);
 }
 
 TEST(DistributedWorld, RefusesAnInnerSlabThinnerThanTheHalo) {
