@@ -81,6 +81,7 @@ void World::step(double dt) {
 }
 
 void World::beginStep(double dt) {
+  requireContacts("beginStep");
   requireStableTimeStep(dt, minRayleigh_s_, config_.time_step_safety);
   if (!forcesValid_) computeForces(dt);
   auto& p = particles_;
@@ -93,6 +94,7 @@ void World::beginStep(double dt) {
 }
 
 void World::finishStep(double dt) {
+  requireContacts("finishStep");
   computeForces(dt);
   verlet::kick(particles_, config_.gravity_m_s2, 0.5 * dt);
 }
@@ -149,6 +151,7 @@ void World::adoptLoads(std::size_t i, const StoneCopy& owner) {
 }
 
 void World::eraseStones(const std::vector<char>& remove) {
+  requireContacts("eraseStones");
   if (remove.size() != particles_.size()) throw std::invalid_argument("World::eraseStones: one mark per stone");
   if (std::find(remove.begin(), remove.end(), 1) != remove.end()) eraseKeepingHistory(remove);
 }
@@ -161,6 +164,7 @@ void World::splitBookkeeping(double insertedMass_kg, bool keepsPast) {
 }
 
 std::vector<StoneContactRecord> World::touchingStoneContacts() const {
+  requireContacts("touchingStoneContacts");
   std::vector<StoneContactRecord> r;
   for (const auto& s : stonePairs_)
     if (s.touching) r.push_back({key(s).first, key(s).second, s.state});
@@ -168,6 +172,7 @@ std::vector<StoneContactRecord> World::touchingStoneContacts() const {
 }
 
 std::vector<WallContactRecord> World::touchingWallContacts() const {
+  requireContacts("touchingWallContacts");
   std::vector<WallContactRecord> r;
   for (const auto& s : wallSlots_)
     if (s.touching) r.push_back({particles_.id[s.stone], s.wall, s.state});
@@ -188,6 +193,7 @@ std::vector<WallContactRecord> World::wallContactsOf(std::int64_t id) const {
 
 void World::replaceContactsOf(const std::vector<std::int64_t>& ids, const std::vector<StoneContactRecord>& stones,
                               const std::vector<WallContactRecord>& walls) {
+  requireContacts("replaceContactsOf");
   const auto listed = [&](std::int64_t id) { return std::find(ids.begin(), ids.end(), id) != ids.end(); };
   History pairHistory = stoneHistory(), wallHist = wallHistory();
   std::erase_if(pairHistory, [&](const auto& e) { return listed(e.first.first) || listed(e.first.second); });
@@ -394,6 +400,7 @@ double World::kineticEnergy() const {
 }
 
 double World::elasticEnergy() const {
+  requireContacts("elasticEnergy");
   const auto& p = particles_;
   double e = 0.0;
   for (const auto& s : stonePairs_) {
@@ -415,6 +422,7 @@ double World::elasticEnergy() const {
 }
 
 Eigen::Vector3d World::wallForce(int wall) const {
+  requireContacts("wallForce");
   Eigen::Vector3d f = Eigen::Vector3d::Zero();
   for (const auto& s : wallSlots_)
     if (s.touching && s.wall == wall && !ghost_[s.stone]) f -= s.result.forceOnI;
@@ -422,6 +430,7 @@ Eigen::Vector3d World::wallForce(int wall) const {
 }
 
 World::ContactCounts World::contactCounts() const {
+  requireContacts("contactCounts");
   ContactCounts c{0, 0, 0, 0};
   for (const auto& s : stonePairs_)
     if (!ghost_[s.pair.i]) ++c.candidatePairs, c.touchingPairs += s.touching ? 1 : 0;
@@ -449,7 +458,7 @@ WorldState World::exportState() const {
   return st;
 }
 
-void World::importState(const WorldState& st) {
+void World::importStones(const WorldState& st) {
   time_ = st.time_s;
   step_ = st.step;
   nextId_ = st.next_id;
@@ -461,11 +470,25 @@ void World::importState(const WorldState& st) {
   minRayleigh_s_ = std::numeric_limits<double>::infinity();
   for (std::size_t i = 0; i < particles_.size(); ++i)
     minRayleigh_s_ = std::min(minRayleigh_s_, rayleighTime(i));
+  stonePairs_.clear();
+  wallSlots_.clear();
+  contactsKnown_ = false;
+}
+
+void World::importState(const WorldState& st) {
+  importStones(st);
+  contactsKnown_ = true;
   History stones, walls;
   for (const auto& c : st.stoneContacts) stones.emplace(ContactKey{c.idA, c.idB}, c.state);
   for (const auto& c : st.wallContacts) walls.emplace(ContactKey{c.id, c.wall}, c.state);
   requirePairsSet();
   rebuildContacts(stones, walls);
+}
+
+void World::requireContacts(const char* what) const {
+  if (!contactsKnown_)
+    throw std::logic_error(std::string("World::") + what + ": this World mirrors stones integrated elsewhere "
+                           "(importStones) and holds no contacts; importState first");
 }
 
 }  // namespace ballast::dem

@@ -127,6 +127,13 @@ class World {
   // Of a World without ghosts (a decomposed DEM is not checkpointed yet: throws std::logic_error).
   WorldState exportState() const;
   void importState(const WorldState& state);
+  // The stones and the bookkeeping of `state` without its contacts: a coupling whose DEM slabs
+  // integrate the stones on several ranks keeps its whole World as their mirror between joins
+  // (coupling/unresolved/UnresolvedCoupling.h). Until the next importState, whatever steps this
+  // World or reads its contacts (energies, wall forces, counts, records, checkpoint) throws
+  // std::logic_error.
+  void importStones(const WorldState& state);
+  bool contactsKnown() const { return contactsKnown_; }
 
  private:
   struct StonePairSlot {
@@ -162,6 +169,7 @@ class World {
   void accumulate();
   void removeOutflow();
   void requirePairsSet() const;
+  void requireContacts(const char* what) const;
   Touch touch(const StonePairSlot& s) const;
   Touch touch(const WallSlot& s) const;
   ContactKey key(const StonePairSlot& s) const;
@@ -176,6 +184,7 @@ class World {
   std::vector<WallSlot> wallSlots_;
   std::vector<Eigen::Vector3d> positionsAtRebuild_;
   bool contactsDirty_ = true;
+  bool contactsKnown_ = true;  // false: a mirror (importStones)
   bool forcesValid_ = false;
   double minRayleigh_s_;
   double time_ = 0.0;

@@ -248,7 +248,7 @@ void Simulation::writeCheckpoint() {
   d.sceneToml = scene_.resolvedToml;
   d.fluid = fluid_->saveState();
   if (stones_) {
-    d.world = stones_->world().exportState();
+    d.world = (coupling_ ? coupling_->wholeWorld() : stones_->world()).exportState();  // collective with DEM slabs
     d.coupling = {stones_->bedTopCentre_m()};
     const auto c = coupling_ ? coupling_->exportState() : resolved_->exportState();
     d.coupling.insert(d.coupling.end(), c.begin(), c.end());

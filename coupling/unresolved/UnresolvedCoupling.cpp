@@ -369,11 +369,12 @@ void UnresolvedCoupling::setSubstepLoads(dem::World& dem, const std::vector<std:
   }
 }
 
-// This block's slab of the pipe axis for the DEM sub-steps. Its faces split the stones into about
-// equal counts by height (a bed at the pipe bottom lies in the lowest blocks' cells, so slabs following
-// the fluid blocks would leave the DEM to one rank), each inner slab at least `halo_m` thick;
-// every block holds every stone's position here, so all find the same faces.
-dem::Slab UnresolvedCoupling::slab(double halo_m) const {
+// The faces of the slabs for the DEM sub-steps, from below (-inf) to above (+inf): they split the
+// stones into about equal counts by height (a bed at the pipe bottom lies in the lowest blocks'
+// cells, so slabs following the fluid blocks would leave the DEM to one rank), each inner slab
+// at least `halo_m` thick. Every block holds every stone's position here, so all find the same
+// faces; block k (from below) integrates slab k.
+std::vector<double> UnresolvedCoupling::slabFaces(double halo_m) const {
   std::vector<double> z;
   for (const Eigen::Vector3d& x : world_.particles().position) z.push_back(x.z());
   std::sort(z.begin(), z.end());
@@ -392,7 +393,44 @@ dem::Slab UnresolvedCoupling::slab(double halo_m) const {
     }
     if (k >= 2) face[k] = std::max(face[k], face[k - 1] + 1.01 * halo_m);  // 1 %: above the round-off
   }
-  return {face[slabIndex_], face[slabIndex_ + 1]};
+  return face;
+}
+
+// Whether the stones have drifted out of balance since the split (a lifted group rises into the
+// upper slabs): a slab holding over 1.25 x its share, + 8 stones for small groups.
+bool UnresolvedCoupling::slabsUnbalanced() const {
+  std::vector<std::size_t> count(faces_.size() - 1, 0);
+  const auto inner = faces_.begin() + 1, end = faces_.end() - 1;
+  for (const Eigen::Vector3d& x : world_.particles().position)
+    ++count[std::size_t(std::upper_bound(inner, end, x.z()) - inner)];
+  const double share = double(world_.particles().size()) / double(count.size());
+  return double(*std::max_element(count.begin(), count.end())) > 1.25 * share + 8.0;
+}
+
+// (Re)divides the stones into this block's slab and its ghosts, from the whole World with its
+// contacts; the slabs then live on over the fluid steps.
+void UnresolvedCoupling::splitIntoSlabs() {
+  if (slabWorld_) {
+    joinSlabs(true);
+    stonesMovedBefore_ += slabWorld_->traffic().moved;
+    slabWorld_.reset();
+  }
+  slabPart_ = std::make_unique<dem::World>(world_);
+  const double halo = slabHalo_m();
+  faces_ = slabFaces(halo);
+  slabWorld_ = std::make_unique<dem::DistributedWorld>(*slabPart_, dem::Slab{faces_[slabIndex_], faces_[slabIndex_ + 1]},
+                                                       halo, slabs_);
+}
+
+// The whole World from every block's slab (collective): with the contacts, or (between two fluid
+// steps) a mirror of the stones, which is all the coupling, the series and the output read.
+void UnresolvedCoupling::joinSlabs(bool contacts) {
+  dem::joinSlabs(world_, blocks_->gatherOverBlocks(slabWorld_->ownedPiece(contacts)));
+}
+
+const dem::World& UnresolvedCoupling::wholeWorld() {
+  if (!world_.contactsKnown()) joinSlabs(true);
+  return world_;
 }
 
 // The reach of a contact of a stone in the slab, the distance within which its neighbours are held.
@@ -417,16 +455,15 @@ void UnresolvedCoupling::subcycle() {
     if (p_.forces.buoyancy) body_[k] -= V * local_[k].density_kg_m3 * p_.gravity_m_s2;
     if (p_.forces.convection) body_[k] += V * local_[k].density_kg_m3 * local_[k].convection;
   }
-  world_.clearExternalImpulse();
   const double dt = p_.dt_s / subcycles_;
   if (slabs_) {
-    dem::World part = world_;
-    const double halo = slabHalo_m();
-    dem::DistributedWorld d(part, slab(halo), halo, slabs_);
-    for (int s = 0; s < subcycles_; ++s) setSubstepLoads(part, ids), d.step(dt);
-    dem::joinSlabs(world_, blocks_->gatherOverBlocks(d.ownedPiece()));
-    stonesMoved_ += d.traffic().moved;
+    if (!slabWorld_ || slabsUnbalanced()) splitIntoSlabs();
+    dem::World& part = slabWorld_->world();
+    part.clearExternalImpulse();
+    for (int s = 0; s < subcycles_; ++s) setSubstepLoads(part, ids), slabWorld_->step(dt);
+    joinSlabs(false);
   } else {
+    world_.clearExternalImpulse();
     for (int s = 0; s < subcycles_; ++s) setSubstepLoads(world_, ids), world_.step(dt);
   }
   // What each stone received beyond what the fluid gave (lifts at the step's start, implicit

@@ -291,12 +291,12 @@ void DistributedWorld::exchange() {
   traffic_.contactRecords += in.pairs.size() + in.walls.size();
 }
 
-// [time, step, next id, started collisions since the split (total, in the window),
-//  stone count, rows..., pair count, (idA, idB, contact)..., wall count, (id, wall, contact)...,
-//  log count, (time, id, mass)...]
-std::vector<double> DistributedWorld::ownedPiece() const {
+// [time, step, next id, contacts (0/1), started collisions since the last piece (total, in the
+//  window), stone count, rows..., (pair count, (idA, idB, contact)..., wall count,
+//  (id, wall, contact)...: with contacts), log count, (time, id, mass)...]
+std::vector<double> DistributedWorld::ownedPiece(bool contacts) {
   const Particles& p = world_.particles();
-  std::vector<double> m{world_.time_s(), double(world_.stepCount()), double(world_.nextId()),
+  std::vector<double> m{world_.time_s(), double(world_.stepCount()), double(world_.nextId()), contacts ? 1.0 : 0.0,
                         double(world_.collisions().total - collisionsAtSplit_),
                         double(world_.collisions().in_window - windowAtSplit_), double(ownedCount())};
   std::unordered_set<std::int64_t> owned;
@@ -305,17 +305,22 @@ std::vector<double> DistributedWorld::ownedPiece() const {
     owned.insert(p.id[i]);
     Particles::forEachArray(p, [&](const char*, const auto& a) { put(m, a[i]); });
   }
-  std::vector<StoneContactRecord> pairs = world_.touchingStoneContacts();
-  std::erase_if(pairs, [&](const StoneContactRecord& c) { return !owned.count(c.idA); });  // evaluated from the lower id
-  m.push_back(double(pairs.size()));
-  for (const auto& c : pairs) put(m, c.idA, c.idB, c.state);
-  std::vector<WallContactRecord> walls = world_.touchingWallContacts();
-  std::erase_if(walls, [&](const WallContactRecord& c) { return !owned.count(c.id); });
-  m.push_back(double(walls.size()));
-  for (const auto& c : walls) put(m, c.id, c.wall, c.state);
+  if (contacts) {
+    std::vector<StoneContactRecord> pairs = world_.touchingStoneContacts();
+    std::erase_if(pairs, [&](const StoneContactRecord& c) { return !owned.count(c.idA); });  // evaluated from the lower id
+    m.push_back(double(pairs.size()));
+    for (const auto& c : pairs) put(m, c.idA, c.idB, c.state);
+    std::vector<WallContactRecord> walls = world_.touchingWallContacts();
+    std::erase_if(walls, [&](const WallContactRecord& c) { return !owned.count(c.id); });
+    m.push_back(double(walls.size()));
+    for (const auto& c : walls) put(m, c.id, c.wall, c.state);
+  }
   const auto& log = world_.removal().log;
   m.push_back(double(log.size() - logAtSplit_));
   for (std::size_t k = logAtSplit_; k < log.size(); ++k) m.insert(m.end(), {log[k].time_s, double(log[k].id), log[k].mass_kg});
+  logAtSplit_ = log.size();
+  collisionsAtSplit_ = world_.collisions().total;
+  windowAtSplit_ = world_.collisions().in_window;
   return m;
 }
 
@@ -330,19 +335,21 @@ void joinSlabs(World& whole, const std::vector<double>& pieces) {
   std::vector<std::size_t> rows;  // where each stone's row starts in `pieces`
   std::vector<RemovalRecord> logged;
   Reader r(pieces);
+  bool contacts = true;
   for (bool first = true; !r.done(); first = false) {
     const double time = r.next(), step = r.next(), nextId = r.next();
-    if (first) st.time_s = time, st.step = std::uint64_t(step), st.next_id = std::int64_t(nextId);
-    else if (time != st.time_s || std::uint64_t(step) != st.step)
-      throw std::runtime_error("joinSlabs: the slabs are at different steps");
+    const bool withContacts = r.next() != 0.0;
+    if (first) st.time_s = time, st.step = std::uint64_t(step), st.next_id = std::int64_t(nextId), contacts = withContacts;
+    else if (time != st.time_s || std::uint64_t(step) != st.step || withContacts != contacts)
+      throw std::runtime_error("joinSlabs: the slabs' pieces are of different steps or kinds");
     st.collisions.total += std::uint64_t(r.next());
     st.collisions.in_window += std::uint64_t(r.next());
     for (std::size_t n = r.count(rowValues()); n > 0; --n) rows.push_back(r.skip(rowValues()));
-    for (std::size_t n = r.count(kContactValues); n > 0; --n) {
+    for (std::size_t n = contacts ? r.count(kContactValues) : 0; n > 0; --n) {
       const auto a = std::int64_t(r.next()), b = std::int64_t(r.next());
       st.stoneContacts.push_back({a, b, r.contact()});
     }
-    for (std::size_t n = r.count(kContactValues); n > 0; --n) {
+    for (std::size_t n = contacts ? r.count(kContactValues) : 0; n > 0; --n) {
       const auto id = std::int64_t(r.next());
       const auto wall = std::int32_t(r.next());
       st.wallContacts.push_back({id, wall, r.contact()});
@@ -366,7 +373,8 @@ void joinSlabs(World& whole, const std::vector<double>& pieces) {
     return a.time_s < b.time_s || (a.time_s == b.time_s && a.id < b.id);
   });
   st.removal.log.insert(st.removal.log.end(), logged.begin(), logged.end());
-  whole.importState(st);
+  if (contacts) whole.importState(st);
+  else whole.importStones(st);
 }
 
 }  // namespace ballast::dem

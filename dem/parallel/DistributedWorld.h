@@ -50,10 +50,10 @@ class DistributedWorld {
   const Traffic& traffic() const { return traffic_; }
 
   // This slab's part of the whole World, as one message: its own stones (every per-stone array),
-  // the touching contacts whose lower id it owns, its stones' wall contacts, and what it logged at
-  // the outlet and counted as started collisions since the split. The pieces of all slabs,
-  // concatenated in any order, are what joinSlabs reads.
-  std::vector<double> ownedPiece() const;
+  // with `contacts` the touching contacts whose lower id it owns and its stones' wall contacts,
+  // and what it logged at the outlet and counted as started collisions since the split or its
+  // last piece. The pieces of all slabs, concatenated in any order, are what joinSlabs reads.
+  std::vector<double> ownedPiece(bool contacts);
 
  private:
   void exchange();
@@ -64,15 +64,16 @@ class DistributedWorld {
   double halo_m_;
   std::shared_ptr<SlabExchange> neighbours_;
   Traffic traffic_;
-  std::size_t logAtSplit_ = 0;  // outlet log entries and started collisions this part kept at the split
+  std::size_t logAtSplit_ = 0;  // outlet log entries and started collisions at the split or the last piece
   std::uint64_t collisionsAtSplit_ = 0, windowAtSplit_ = 0;
 };
 
-// Sets `whole`, the World the slabs were split from (as it was at the split), to what it would
-// be had it made the same steps itself: the stones of every piece in id order (the order of a
-// World that was never split, which joinSlabs checks), their contacts with their history, the
-// outlet log and the collision counts; bit for bit (tests/dem/parallel/test_distributed_world.cpp).
-// A coupling that holds every stone between its DEM sub-steps joins the slabs after them.
+// Sets `whole`, the World the slabs were split from (as it was at the split or the last join), to
+// what it would be had it made the same steps itself: the stones of every piece in id order (the
+// order of a World that was never split, which joinSlabs checks), the outlet log and the
+// collision counts, bit for bit (tests/dem/parallel/test_distributed_world.cpp); with the pieces'
+// contacts also every contact and its history (World::importState), without them a mirror of the
+// stones (World::importStones, the cheap join of a coupling between two fluid steps).
 void joinSlabs(World& whole, const std::vector<double>& pieces);
 
 }  // namespace ballast::dem

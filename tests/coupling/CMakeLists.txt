@@ -155,8 +155,9 @@ if(BALLAST_MPI AND PVPYTHON)
   # The same with the DEM divided into slabs, one per rank (coupling.dem_decomposition = "slabs",
   # dem/parallel/DistributedWorld.h), and a group of 12 stones touching on the screen: lifted
   # through the faces at 0.15 m (2 ranks) and 0.16 m (4 ranks) they move between ranks in the DEM
-  # sub-steps with their contacts (17 moves on 4 ranks), and the results are still those of one
-  # World (mpi_run.sh checks that some moved).
+  # sub-steps with their contacts (5 and 90 moves on 2 and 4 ranks), and the results are still
+  # those of one World; the checkpoint at 0.2 s joins the slabs' contacts, and the restart from it
+  # is bit for bit (mpi_run.sh; it checks that some stones moved).
   foreach(np 2 4)
     add_test(NAME ballast_stones_in_slabs_on_${np}_ranks
       COMMAND ${mpi_run} ${PROJECT_SOURCE_DIR}/tests/coupling/run/tiny_stone_pipe.toml stones_slabs_run_${np} 0.2 0.4 ${np}

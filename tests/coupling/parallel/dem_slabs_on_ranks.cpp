@@ -59,7 +59,7 @@ int check(const char* name, dem::World (*scene)(), double zTop, int (*moves)(int
   const double records = planes->sumOverBlocks(double(slab.traffic().contactRecords));
   // The slabs joined into one World again over MPI (dem::joinSlabs of every rank's piece).
   dem::World joined = scene();
-  dem::joinSlabs(joined, planes->gatherOverBlocks(slab.ownedPiece()));
+  dem::joinSlabs(joined, planes->gatherOverBlocks(slab.ownedPiece(true)));
   if (rank != 0) return 0;
 
   for (int s = 0; s < kSteps; ++s) whole.step(dem::test::kDt);

@@ -18,6 +18,7 @@
 #include <algorithm>
 #include <cmath>
 #include <map>
+#include <memory>
 #include <thread>
 
 namespace ballast::dem::test {
@@ -184,8 +185,8 @@ std::vector<WallContactRecord> sortedWalls(const WorldState& s) {
   return r;
 }
 
-void expectSameState(const World& joined, const World& one, int cycle) {
-  const WorldState a = joined.exportState(), b = one.exportState();
+// The stones, the outlet log and the counts: what a mirror (World::importStones) holds.
+void expectSameStones(const WorldState& a, const WorldState& b, int cycle) {
   EXPECT_EQ(a.time_s, b.time_s);
   EXPECT_EQ(a.step, b.step);
   Particles::forEachArray(a.particles, [&](const char* name, const auto& array) {
@@ -197,16 +198,6 @@ void expectSameState(const World& joined, const World& one, int cycle) {
       }
     });
   });
-  const auto pa = sortedPairs(a), pb = sortedPairs(b);
-  ASSERT_EQ(pa.size(), pb.size()) << "cycle " << cycle;
-  for (std::size_t k = 0; k < pa.size(); ++k) {
-    EXPECT_EQ(std::pair(pa[k].idA, pa[k].idB), std::pair(pb[k].idA, pb[k].idB));
-    EXPECT_EQ(pa[k].state.tangentialSpring, pb[k].state.tangentialSpring);
-    EXPECT_EQ(pa[k].state.rollingTorque, pb[k].state.rollingTorque);
-  }
-  const auto wa = sortedWalls(a), wb = sortedWalls(b);
-  ASSERT_EQ(wa.size(), wb.size()) << "cycle " << cycle;
-  for (std::size_t k = 0; k < wa.size(); ++k) EXPECT_EQ(wa[k].state.tangentialSpring, wb[k].state.tangentialSpring);
   ASSERT_EQ(a.removal.log.size(), b.removal.log.size()) << "cycle " << cycle;
   for (std::size_t k = 0; k < a.removal.log.size(); ++k) {
     EXPECT_EQ(a.removal.log[k].id, b.removal.log[k].id);
@@ -217,41 +208,95 @@ void expectSameState(const World& joined, const World& one, int cycle) {
   EXPECT_EQ(a.removal.inserted_mass_kg, b.removal.inserted_mass_kg);
 }
 
-TEST(DistributedWorld, SlabsJoinedEveryCycleAreTheWholeWorld) {
+WorldState stonesOf(const World& w) {
+  WorldState s;
+  s.time_s = w.time_s(), s.step = w.stepCount(), s.particles = w.particles();
+  s.removal = w.removal(), s.collisions = w.collisions();
+  return s;
+}
+
+void expectSameState(const World& joined, const World& one, int cycle) {
+  const WorldState a = joined.exportState(), b = one.exportState();
+  expectSameStones(a, b, cycle);
+  const auto pa = sortedPairs(a), pb = sortedPairs(b);
+  ASSERT_EQ(pa.size(), pb.size()) << "cycle " << cycle;
+  for (std::size_t k = 0; k < pa.size(); ++k) {
+    EXPECT_EQ(std::pair(pa[k].idA, pa[k].idB), std::pair(pb[k].idA, pb[k].idB));
+    EXPECT_EQ(pa[k].state.tangentialSpring, pb[k].state.tangentialSpring);
+    EXPECT_EQ(pa[k].state.rollingTorque, pb[k].state.rollingTorque);
+  }
+  const auto wa = sortedWalls(a), wb = sortedWalls(b);
+  ASSERT_EQ(wa.size(), wb.size()) << "cycle " << cycle;
+  for (std::size_t k = 0; k < wa.size(); ++k) EXPECT_EQ(wa[k].state.tangentialSpring, wb[k].state.tangentialSpring);
+}
+
+// 15 cycles of 100 steps of the stirred bed on 3 slabs against one World with the same loads.
+// `persistent`: the slabs live on and are joined into a mirror every cycle (the coupling's
+// pattern), with their contacts every fifth cycle; else the whole World is split every cycle and
+// joined with the contacts. Returns the stones moved.
+std::size_t joinEveryCycle(bool persistent) {
   World joined = stirredBed(), one = stirredBed();
   std::map<std::int64_t, Eigen::Vector3d> push;
   for (std::size_t i = 0; i < one.particles().size(); ++i) push[one.particles().id[i]] = one.particles().externalForce[i];
   const std::vector<double> faces{0.03, 0.06};
-  const int n = int(faces.size()) + 1;
+  const std::size_t n = faces.size() + 1;
+  std::vector<World> worlds;
+  std::vector<DistributedWorld> slabs;
+  std::unique_ptr<ThreadSlabs> links;
   std::size_t moved = 0;
   for (int cycle = 0; cycle < 15; ++cycle) {
-    one.clearExternalImpulse(), joined.clearExternalImpulse();
+    one.clearExternalImpulse();
     for (int s = 0; s < 100; ++s) setLoads(one, push), one.step(kDt);
-    ThreadSlabs links(n);
-    std::vector<World> worlds(std::size_t(n), joined);
-    std::vector<std::vector<double>> pieces(static_cast<std::size_t>(n));
-    std::vector<std::size_t> movedBy(static_cast<std::size_t>(n), 0);
+    if (!persistent || cycle == 0) {
+      for (const auto& d : slabs) moved += d.traffic().moved;
+      slabs.clear(), links = std::make_unique<ThreadSlabs>(int(n));
+      joined.clearExternalImpulse();
+      worlds.assign(n, joined);
+      for (std::size_t k = 0; k < n; ++k)
+        slabs.emplace_back(worlds[k], Slab{k == 0 ? -1.0 : faces[k - 1], k + 1 == n ? 1.0 : faces[k]}, 0.025,
+                           links->end(int(k)));
+    }
+    const bool contacts = !persistent || cycle % 5 == 4;
+    std::vector<std::vector<double>> pieces(n);
     std::vector<std::thread> ranks;
-    for (int k = 0; k < n; ++k)
+    for (std::size_t k = 0; k < n; ++k)
       ranks.emplace_back([&, k] {
         omp_set_num_threads(1);
-        const Slab slab{k == 0 ? -1.0 : faces[std::size_t(k) - 1], k + 1 == n ? 1.0 : faces[std::size_t(k)]};
-        DistributedWorld d(worlds[std::size_t(k)], slab, 0.025, links.end(k));
+        DistributedWorld& d = slabs[k];
+        if (persistent) d.world().clearExternalImpulse();
         for (int s = 0; s < 100; ++s) setLoads(d.world(), push), d.step(kDt);
-        pieces[std::size_t(n - 1 - k)] = d.ownedPiece();  // any order of the pieces
-        movedBy[std::size_t(k)] = d.traffic().moved;
+        pieces[n - 1 - k] = d.ownedPiece(contacts);  // any order of the pieces
       });
     for (auto& t : ranks) t.join();
     std::vector<double> all;
     for (const auto& p : pieces) all.insert(all.end(), p.begin(), p.end());
     joinSlabs(joined, all);
-    for (std::size_t m : movedBy) moved += m;
-    expectSameState(joined, one, cycle);
-    if (::testing::Test::HasFailure()) return;
+    EXPECT_EQ(joined.contactsKnown(), contacts);
+    if (contacts) expectSameState(joined, one, cycle);
+    else expectSameStones(stonesOf(joined), stonesOf(one), cycle);
+    if (::testing::Test::HasFailure()) return 0;
   }
-  EXPECT_GE(moved, 10u);
+  for (const auto& d : slabs) moved += d.traffic().moved;
   EXPECT_GE(one.removal().log.size(), 1u) << "the pushed stones should have left through the outlet";
   EXPECT_GT(one.collisions().total, 0u);
+  return moved;
+}
+
+TEST(DistributedWorld, SlabsSplitAndJoinedEveryCycleAreTheWholeWorld) { EXPECT_GE(joinEveryCycle(false), 10u); }
+
+TEST(DistributedWorld, LastingSlabsMirroredEveryCycleAreTheWholeWorld) { EXPECT_GE(joinEveryCycle(true), 10u); }
+
+// A mirror holds no contacts: stepping it or reading its contacts is refused, not wrong.
+TEST(DistributedWorld, AMirrorRefusesWhatNeedsContacts) {
+  World w = stirredBed();
+  w.importStones(w.exportState());
+  EXPECT_THROW(w.step(kDt), std::logic_error);
+  EXPECT_THROW(w.exportState(), std::logic_error);
+  EXPECT_THROW(w.elasticEnergy(), std::logic_error);
+  EXPECT_THROW(w.contactCounts(), std::logic_error);
+  World v = stirredBed();
+  w.importState(v.exportState());
+  EXPECT_NO_THROW(w.step(kDt));
 }
 
 TEST(DistributedWorld, RefusesAnInnerSlabThinnerThanTheHalo) {
