@@ -325,6 +325,7 @@ std::vector<double> DistributedWorld::ownedPiece(bool contacts) {
 }
 
 void joinSlabs(World& whole, const std::vector<double>& pieces) {
+  if (pieces.empty()) throw std::invalid_argument("joinSlabs: no piece to join");
   const std::vector<std::int64_t>& ids = whole.particles().id;
   if (!std::is_sorted(ids.begin(), ids.end()))
     throw std::logic_error("joinSlabs: the whole World's stones are not in id order");
