@@ -30,7 +30,8 @@ add_library(ballast_coupling STATIC
   resolved/ResolvedCoupling.cpp
   unresolved/mapping/SphereCellOverlap.cpp
   unresolved/mapping/VoidFraction.cpp
-  unresolved/UnresolvedCoupling.cpp)
+  unresolved/UnresolvedCoupling.cpp
+  parallel/DemSlabs.cpp)
 # Which build produced a result (coupling/run/BuildInfo.h): generated at every build, rewritten only
 # when the commit changes.
 set(build_info ${CMAKE_CURRENT_BINARY_DIR}/BuildInfo.cpp)

@@ -2,11 +2,9 @@
 
 #include <algorithm>
 #include <cmath>
-#include <limits>
 #include <stdexcept>
 #include <string>
 
-#include "coupling/parallel/StoneSlabsOverPlanes.h"
 #include "coupling/unresolved/forces/Lift.h"
 #include "coupling/unresolved/forces/SelfInducedVelocity.h"
 #include "coupling/unresolved/forces/TurbulentDispersion.h"
@@ -27,14 +25,8 @@ UnresolvedCoupling::UnresolvedCoupling(lbm::Fluid& fluid, dem::World& world, Unr
   if (p_.dx_m <= 0.0 || p_.dt_s <= 0.0) throw std::invalid_argument("unresolved coupling: dx and dt must be > 0");
   if (p_.forces.turbulentDispersion && !fluid_.rans())
     throw std::invalid_argument("unresolved coupling: turbulent dispersion needs the fluid's k-epsilon");
-  if (p_.demSlabs && blocks_ && blocks_->blockCount() > 1) {
-    if (blocks_->linked(0, 0) || blocks_->linked(0, 1) || blocks_->linked(1, 0) || blocks_->linked(1, 1))
-      throw std::invalid_argument("unresolved coupling: DEM slabs need the fluid split along the pipe axis (z) alone");
-    slabs_ = std::make_shared<StoneSlabsOverPlanes>(blocks_);
-    // The slabs follow the blocks along z (the plane exchange's neighbours): this block's place.
-    const std::vector<double> lows = blocks_->gatherOverBlocks({double(fluid_.block().origin[2])});
-    for (double z : lows) slabIndex_ += z < double(fluid_.block().origin[2]) ? 1 : 0;
-  }
+  if (p_.demSlabs && blocks_ && blocks_->blockCount() > 1)
+    slabs_ = std::make_unique<DemSlabs>(world_, blocks_, fluid_.block().origin[2]);
   subcycles_ = p_.subcycles > 0 ? p_.subcycles : int(std::ceil(p_.dt_s / world_.stableTimeStep()));
   if (p_.dt_s / subcycles_ > world_.stableTimeStep())
     throw std::invalid_argument("unresolved coupling: dt_fluid / subcycles = " + std::to_string(p_.dt_s / subcycles_) +
@@ -369,76 +361,7 @@ void UnresolvedCoupling::setSubstepLoads(dem::World& dem, const std::vector<std:
   }
 }
 
-// The faces of the slabs for the DEM sub-steps, from below (-inf) to above (+inf): they split the
-// stones into about equal counts by height (a bed at the pipe bottom lies in the lowest blocks'
-// cells, so slabs following the fluid blocks would leave the DEM to one rank), each inner slab
-// at least `halo_m` thick. Every block holds every stone's position here, so all find the same
-// faces; block k (from below) integrates slab k.
-std::vector<double> UnresolvedCoupling::slabFaces(double halo_m) const {
-  std::vector<double> z;
-  for (const Eigen::Vector3d& x : world_.particles().position) z.push_back(x.z());
-  std::sort(z.begin(), z.end());
-  const std::size_t n = z.size(), slabs = std::size_t(blocks_->blockCount());
-  std::vector<double> face(slabs + 1);
-  face[0] = -std::numeric_limits<double>::infinity();  // the lowest and the highest slab own all beyond
-  face[slabs] = std::numeric_limits<double>::infinity();
-  for (std::size_t k = 1; k < slabs; ++k) {
-    face[k] = 0.0;
-    if (n > 1) {  // midway across the widest gap within n / 16 slabs stones of the k-th quantile (between layers of a bed)
-      const std::size_t q = n * k / slabs, w = std::max<std::size_t>(1, n / (16 * slabs));
-      std::size_t best = std::clamp<std::size_t>(q, 1, n - 1);
-      for (std::size_t i = std::max<std::size_t>(1, q > w ? q - w : 1); i <= std::min(n - 1, q + w); ++i)
-        if (z[i] - z[i - 1] > z[best] - z[best - 1]) best = i;
-      face[k] = 0.5 * (z[best - 1] + z[best]);
-    }
-    if (k >= 2) face[k] = std::max(face[k], face[k - 1] + 1.01 * halo_m);  // 1 %: above the round-off
-  }
-  return face;
-}
-
-// Whether the stones have drifted out of balance since the split (a lifted group rises into the
-// upper slabs): a slab holding over 1.25 x its share, + 8 stones for small groups.
-bool UnresolvedCoupling::slabsUnbalanced() const {
-  std::vector<std::size_t> count(faces_.size() - 1, 0);
-  const auto inner = faces_.begin() + 1, end = faces_.end() - 1;
-  for (const Eigen::Vector3d& x : world_.particles().position)
-    ++count[std::size_t(std::upper_bound(inner, end, x.z()) - inner)];
-  const double share = double(world_.particles().size()) / double(count.size());
-  return double(*std::max_element(count.begin(), count.end())) > 1.25 * share + 8.0;
-}
-
-// (Re)divides the stones into this block's slab and its ghosts, from the whole World with its
-// contacts; the slabs then live on over the fluid steps.
-void UnresolvedCoupling::splitIntoSlabs() {
-  if (slabWorld_) {
-    joinSlabs(true);
-    stonesMovedBefore_ += slabWorld_->traffic().moved;
-    slabWorld_.reset();
-  }
-  slabPart_ = std::make_unique<dem::World>(world_);
-  const double halo = slabHalo_m();
-  faces_ = slabFaces(halo);
-  slabWorld_ = std::make_unique<dem::DistributedWorld>(*slabPart_, dem::Slab{faces_[slabIndex_], faces_[slabIndex_ + 1]},
-                                                       halo, slabs_);
-}
-
-// The whole World from every block's slab (collective): with the contacts, or (between two fluid
-// steps) a mirror of the stones, which is all the coupling, the series and the output read.
-void UnresolvedCoupling::joinSlabs(bool contacts) {
-  dem::joinSlabs(world_, blocks_->gatherOverBlocks(slabWorld_->ownedPiece(contacts)));
-}
-
-const dem::World& UnresolvedCoupling::wholeWorld() {
-  if (!world_.contactsKnown()) joinSlabs(true);
-  return world_;
-}
-
-// The reach of a contact of a stone in the slab, the distance within which its neighbours are held.
-double UnresolvedCoupling::slabHalo_m() const {
-  double rMax = 0.0;
-  for (double r : world_.particles().radius) rMax = std::max(rMax, r);
-  return 2.0 * rMax + world_.config().neighbor_skin_m;
-}
+const dem::World& UnresolvedCoupling::wholeWorld() { return slabs_ ? slabs_->wholeWorld() : world_; }
 
 // DEM sub-steps; the mean load of each over them (drag + lifts) is its impulse / dt_fluid less
 // the constant part. Stones are followed by id: through the outlet's removals, and with slabs
@@ -457,11 +380,10 @@ void UnresolvedCoupling::subcycle() {
   }
   const double dt = p_.dt_s / subcycles_;
   if (slabs_) {
-    if (!slabWorld_ || slabsUnbalanced()) splitIntoSlabs();
-    dem::World& part = slabWorld_->world();
+    dem::World& part = slabs_->slabWorld();
     part.clearExternalImpulse();
-    for (int s = 0; s < subcycles_; ++s) setSubstepLoads(part, ids), slabWorld_->step(dt);
-    joinSlabs(false);
+    for (int s = 0; s < subcycles_; ++s) setSubstepLoads(part, ids), slabs_->step(dt);
+    slabs_->mirror();
   } else {
     world_.clearExternalImpulse();
     for (int s = 0; s < subcycles_; ++s) setSubstepLoads(world_, ids), world_.step(dt);

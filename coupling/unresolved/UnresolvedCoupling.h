@@ -36,7 +36,7 @@
 #include "coupling/unresolved/mapping/FootprintSums.h"
 #include "coupling/unresolved/mapping/VoidFraction.h"
 #include "dem/World.h"
-#include "dem/parallel/DistributedWorld.h"
+#include "coupling/parallel/DemSlabs.h"
 #include "lbm/Fluid.h"
 #include "lbm/grid/Halo.h"
 
@@ -75,10 +75,9 @@ struct UnresolvedParams {
   Rheology rheology;  // read with a power law only: Newtonian fluids use the cells' viscosity
   // coupling.dem_decomposition = "slabs": on several blocks (a pipe split along z alone, not
   // periodic along it) each block integrates the sub-steps of the stones in its slab only
-  // (dem/parallel/DistributedWorld.h; the slabs hold equal stone counts, in the blocks' order,
-  // and live on over the fluid steps, re-split when out of balance), and all get every stone's
-  // state back after them. The results are those of one World, bit for bit. false, or one
-  // block: every block integrates every stone.
+  // (coupling/parallel/DemSlabs.h), and all get every stone's state back after them. The
+  // results are those of one World, bit for bit. false, or one block: every block integrates
+  // every stone.
   bool demSlabs = false;
   std::uint64_t seed = 1;  // of the turbulent dispersion's deviates
 };
@@ -120,7 +119,7 @@ class UnresolvedCoupling {
   void importState(const std::vector<double>& state);
   int subcycles() const { return subcycles_; }
   // With DEM slabs: the stones that moved into this block's slab during the sub-steps, so far.
-  std::uint64_t stonesMoved() const { return stonesMovedBefore_ + (slabWorld_ ? slabWorld_->traffic().moved : 0); }
+  std::uint64_t stonesMoved() const { return slabs_ ? slabs_->stonesMoved() : 0; }
   // The World with its contacts (for a checkpoint). With DEM slabs the World the coupling was
   // given is, between fluid steps, a mirror of the slabs' stones without contacts
   // (dem::World::importStones); this joins the slabs' contacts into it (collective).
@@ -133,11 +132,6 @@ class UnresolvedCoupling {
   void implicitDragOnStones();
   void subcycle();
   void setSubstepLoads(dem::World& dem, const std::vector<std::int64_t>& idsAtStart) const;
-  std::vector<double> slabFaces(double halo_m) const;
-  bool slabsUnbalanced() const;
-  void splitIntoSlabs();
-  void joinSlabs(bool contacts);
-  double slabHalo_m() const;
   // Values fluidAt gives per cell: 12, and k and eps with turbulent dispersion.
   std::size_t sampled() const { return p_.forces.turbulentDispersion ? 14 : 12; }
   void localFluidOfCells();
@@ -181,14 +175,7 @@ class UnresolvedCoupling {
   std::vector<double> cellFluid_;    // fluidAt of each footprint cell
   ExchangeBalance balance_;
   int subcycles_ = 1;
-  // DEM slabs (UnresolvedParams::demSlabs): the exchange with the neighbours, this block's place
-  // along z, the faces of the last split, and this block's slab, which lives on over fluid steps.
-  std::shared_ptr<dem::SlabExchange> slabs_;  // null: every block integrates every stone
-  std::size_t slabIndex_ = 0;
-  std::vector<double> faces_;
-  std::unique_ptr<dem::World> slabPart_;  // declared before slabWorld_, which refers to it
-  std::unique_ptr<dem::DistributedWorld> slabWorld_;
-  std::uint64_t stonesMovedBefore_ = 0;   // by the slabs of earlier splits
+  std::unique_ptr<DemSlabs> slabs_;  // UnresolvedParams::demSlabs on several blocks; else null
 };
 
 }  // namespace ballast::coupling
