@@ -8,8 +8,9 @@
 
 namespace ballast::coupling {
 
-DemSlabs::DemSlabs(dem::World& world, std::shared_ptr<lbm::PlaneExchange> blocks, int blockLowZ, double extraReach_m)
-    : world_(world), blocks_(std::move(blocks)), extraReach_m_(extraReach_m) {
+DemSlabs::DemSlabs(dem::World& world, std::shared_ptr<lbm::PlaneExchange> blocks, int blockLowZ, double extraReach_m,
+                   bool refreshGhosts)
+    : world_(world), blocks_(std::move(blocks)), extraReach_m_(extraReach_m), refreshGhosts_(refreshGhosts) {
   if (!blocks_ || blocks_->blockCount() < 2) throw std::invalid_argument("DEM slabs: need more than one block");
   if (blocks_->linked(0, 0) || blocks_->linked(0, 1) || blocks_->linked(1, 0) || blocks_->linked(1, 1))
     throw std::invalid_argument("DEM slabs need the fluid split along the pipe axis (z) alone");
@@ -79,7 +80,10 @@ dem::World& DemSlabs::slabWorld() {
   return slab_->world();
 }
 
-void DemSlabs::step(double dt_s) { slab_->step(dt_s); }
+void DemSlabs::step(double dt_s) {
+  slab_->step(dt_s);
+  if (refreshGhosts_) slab_->refreshGhosts();
+}
 
 void DemSlabs::join(bool contacts) { dem::joinSlabs(world_, blocks_->gatherOverBlocks(slab_->ownedPiece(contacts))); }
 

@@ -28,8 +28,10 @@ class DemSlabs {
   // world: the coupling's whole World; blocks: the fluid's halo, with more than one block;
   // blockLowZ: the global index of this block's lowest plane; extraReach_m: how far beyond
   // 2 r_max the coupling's own per-sub-step loads look for a stone's neighbours (the contacts
-  // need the DEM's neighbour skin; a larger value widens the halo).
-  DemSlabs(dem::World& world, std::shared_ptr<lbm::PlaneExchange> blocks, int blockLowZ, double extraReach_m = 0.0);
+  // need the DEM's neighbour skin; a larger value widens the halo); refreshGhosts: the loads read
+  // the neighbours' velocities, so the ghosts take their owners' after every DEM step.
+  DemSlabs(dem::World& world, std::shared_ptr<lbm::PlaneExchange> blocks, int blockLowZ, double extraReach_m = 0.0,
+           bool refreshGhosts = false);
 
   // The World the sub-steps run on (this block's slab and its ghosts), split from the whole World
   // at the first call and when the slabs are out of balance. Set the loads of its own stones
@@ -54,6 +56,7 @@ class DemSlabs {
   std::shared_ptr<lbm::PlaneExchange> blocks_;
   std::shared_ptr<dem::SlabExchange> neighbours_;
   double extraReach_m_;
+  bool refreshGhosts_;
   std::size_t index_ = 0;              // blocks below this one along z
   std::vector<double> faces_;          // of the last split, from -inf to +inf
   std::unique_ptr<dem::World> part_;   // declared before slab_, which refers to it

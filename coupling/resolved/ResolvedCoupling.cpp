@@ -1,7 +1,9 @@
 #include "coupling/resolved/ResolvedCoupling.h"
 
+#include <algorithm>
 #include <cmath>
 #include <limits>
+#include <unordered_map>
 #include <stdexcept>
 #include <string>
 
@@ -15,6 +17,12 @@ ResolvedCoupling::ResolvedCoupling(lbm::Fluid& fluid, dem::World& world, Resolve
     throw std::invalid_argument("resolved coupling: dt_fluid / subcycles = " + std::to_string(p_.dt_s / subcycles_) +
                                 " s exceeds the DEM's stable time step " + std::to_string(world_.stableTimeStep()) + " s");
   fluid_.setBoundaryHook([this](lbm::Fluid& f) { load_ = exchange_.apply(f, spheres_, mapping_, p_.boundary); });
+  // A stone's lubrication partners lie within 2 r_max + the near range, at most 3.1 cells (a
+  // stone moves at most half a cell per fluid step, prepareLubrication).
+  const auto& blocks = fluid_.halo();
+  if (p_.demSlabs && blocks && blocks->blockCount() > 1)
+    slabs_ = std::make_unique<DemSlabs>(world_, blocks, fluid_.block().origin[2], p_.lubrication ? 3.2 * p_.dx_m : 0.0,
+                                        p_.lubrication);
 }
 
 std::vector<LatticeSphere> ResolvedCoupling::latticeSpheres() const {
@@ -29,13 +37,14 @@ double ResolvedCoupling::viscosityNear(const Eigen::Vector3d& x) {
   return p_.fluidDensity_kg_m3 * nuLattice * p_.dx_m * p_.dx_m / p_.dt_s;  // mu = rho nu, nu in dx^2/dt
 }
 
-// Calls gap(j, aStar, h, n, mid) for every neighbour of stone i closer than `cutoff` (m): stone j
-// (or j = -1 for a wall) at surface gap h along the unit vector n from i, the gap's midpoint mid.
-// The stones are those of i's near list (prepareLubrication), in ascending j, then the walls.
+// Calls gap(j, aStar, h, n, mid) for every neighbour of stone i of P closer than `cutoff` (m):
+// stone j (or j = -1 for a wall) at surface gap h along the unit vector n from i, the gap's
+// midpoint mid. The stones are those of `near` (i's near list, prepareLubrication), in its order
+// (ascending id), then the walls.
 template <class Gap>
-void ResolvedCoupling::forEachGap(std::size_t i, double cutoff, Gap gap) const {
-  const auto& P = world_.particles();
-  for (const int jj : nearStones_[i]) {
+void ResolvedCoupling::forEachGap(const dem::Particles& P, std::size_t i, const std::vector<int>& near, double cutoff,
+                                  Gap gap) const {
+  for (const int jj : near) {
     const std::size_t j = std::size_t(jj);
     const Eigen::Vector3d d = P.position[j] - P.position[i];
     const double dist = d.norm(), h = dist - P.radius[i] - P.radius[j];
@@ -74,7 +83,7 @@ void ResolvedCoupling::prepareLubrication() {
   midpoints_.clear();
   if (fluid_.halo()->blockCount() > 1)
     for (std::size_t i = 0; i < P.size(); ++i)
-      forEachGap(i, nearRange_m_, [&](long, double, double, const Eigen::Vector3d&, const Eigen::Vector3d& mid) {
+      forEachGap(P, i, nearStones_[i], nearRange_m_, [&](long, double, double, const Eigen::Vector3d&, const Eigen::Vector3d& mid) {
         midpoints_.push_back((mid - p_.origin_m) / p_.dx_m);
       });
   gaps_.update(midpoints_, reach);
@@ -88,12 +97,11 @@ void ResolvedCoupling::findNearStones() {
     nearStones_[std::size_t(pair.i)].push_back(pair.j), nearStones_[std::size_t(pair.j)].push_back(pair.i);  // both ascending
 }
 
-Eigen::Vector3d ResolvedCoupling::lubricationOn(std::size_t i) {
-  const auto& P = world_.particles();
+Eigen::Vector3d ResolvedCoupling::lubricationOn(const dem::Particles& P, std::size_t i, const std::vector<int>& near) {
   Eigen::Vector3d F = Eigen::Vector3d::Zero();
   LubricationParams lp;
   lp.cutoffGap_m = p_.dx_m;  // the lattice resolves the squeeze flow down to about one cell
-  forEachGap(i, lp.cutoffGap_m, [&](long j, double aStar, double h, const Eigen::Vector3d& n, const Eigen::Vector3d& mid) {
+  forEachGap(P, i, near, lp.cutoffGap_m, [&](long j, double aStar, double h, const Eigen::Vector3d& n, const Eigen::Vector3d& mid) {
     lp.minimumGap_m = p_.lubricationMinGap * aStar;
     const Eigen::Vector3d vj = j >= 0 ? P.velocity[std::size_t(j)] : Eigen::Vector3d::Zero();
     F += lubricationForce(lp, viscosityNear(mid), aStar, h, (P.velocity[i] - vj).dot(n), n);
@@ -171,14 +179,53 @@ void ResolvedCoupling::step() {
   // (6.6e-4 s against dt = 1.3e-3 s for the ten Cate sphere at h = 0.01 a), so held over the fluid
   // step it overshoots and pumps energy into a stone resting on a wall.
   // Stones leaving at the outlet during the sub-steps are followed by id.
+  const double dt = p_.dt_s / subcycles_;
+  if (slabs_) {
+    subcycleInSlabs(torque, dt);
+    return;
+  }
   dem::IndexAtStart original(P);
   for (int s = 0; s < subcycles_; ++s) {
     for (std::size_t i = 0; i < P.size(); ++i)
-      world_.setExternalForce(i, totalForce_[original[i]] + (p_.lubrication ? lubricationOn(i) : Eigen::Vector3d::Zero()),
+      world_.setExternalForce(i, totalForce_[original[i]] + (p_.lubrication ? lubricationOn(P, i, nearStones_[i]) : Eigen::Vector3d::Zero()),
                               torque[original[i]]);
-    world_.step(p_.dt_s / subcycles_);
+    world_.step(dt);
     if (original.follow(P) && p_.lubrication) findNearStones();  // the near lists hold indices
   }
 }
+
+// The sub-steps on this block's slab of the DEM (coupling/parallel/DemSlabs.h): the same loads on
+// the slab's own stones, found by id (k: the index at the step's start, in id order). A stone's
+// lubrication partners are those of its near list held here, in id order as in one World (a
+// partner within the cut-off is within the halo; the slab refreshes its ghosts' velocities after
+// every DEM step, DemSlabs' refreshGhosts).
+void ResolvedCoupling::subcycleInSlabs(const std::vector<Eigen::Vector3d>& torque, double dt) {
+  const std::vector<std::int64_t> ids = world_.particles().id;
+  auto start = [&](std::int64_t id) { return std::size_t(std::lower_bound(ids.begin(), ids.end(), id) - ids.begin()); };
+  dem::World& part = slabs_->slabWorld();
+  std::unordered_map<std::int64_t, int> held;
+  std::vector<int> near;
+  for (int s = 0; s < subcycles_; ++s) {
+    const dem::Particles& Q = part.particles();
+    held.clear();
+    for (std::size_t i = 0; i < Q.size(); ++i) held.emplace(Q.id[i], int(i));
+    for (std::size_t i = 0; i < Q.size(); ++i) {
+      if (part.isGhost(i)) continue;
+      const std::size_t k = start(Q.id[i]);
+      Eigen::Vector3d F = totalForce_[k];
+      if (p_.lubrication) {
+        near.clear();
+        for (const int j : nearStones_[k])
+          if (const auto it = held.find(ids[std::size_t(j)]); it != held.end()) near.push_back(it->second);
+        F += lubricationOn(Q, i, near);
+      }
+      part.setExternalForce(i, F, torque[k]);
+    }
+    slabs_->step(dt);
+  }
+  slabs_->mirror();
+}
+
+const dem::World& ResolvedCoupling::wholeWorld() { return slabs_ ? slabs_->wholeWorld() : world_; }
 
 }  // namespace ballast::coupling

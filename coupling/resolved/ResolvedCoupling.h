@@ -12,8 +12,10 @@
 //   5. the DEM runs `subcycles` steps of dt_fluid / subcycles with the hydrodynamic load held.
 // Units: positions in m, the lattice's global cell (0,0,0) has its lower corner at `origin_m`.
 #include <Eigen/Core>
+#include <memory>
 #include <vector>
 
+#include "coupling/parallel/DemSlabs.h"
 #include "coupling/resolved/lubrication/GapViscosity.h"
 #include "coupling/resolved/lubrication/Lubrication.h"
 #include "coupling/resolved/mapping/SphereMapping.h"
@@ -34,6 +36,9 @@ struct ResolvedParams {
   bool lubrication = true;
   double lubricationMinGap = 0.01;  // h_min as a fraction of the reduced radius
   std::vector<dem::Wall> walls;     // the walls the DEM has, for stone-wall lubrication
+  // coupling.dem_decomposition = "slabs": on several blocks each integrates the sub-steps of the
+  // stones in its slab only (coupling/parallel/DemSlabs.h); the same results, bit for bit.
+  bool demSlabs = false;
 };
 
 // Mass bookkeeping of the covered / uncovered cells (lattice mass units, rho = 1 per cell).
@@ -62,12 +67,17 @@ class ResolvedCoupling {
   // the mass bookkeeping, as doubles; importState() needs the fluid and DEM state restored first.
   std::vector<double> exportState() const;
   void importState(const std::vector<double>& state);
+  // With DEM slabs: the World with its contacts (collective; coupling/parallel/DemSlabs.h), and
+  // the stones that moved into this block's slab so far.
+  const dem::World& wholeWorld();
+  std::uint64_t stonesMoved() const { return slabs_ ? slabs_->stonesMoved() : 0; }
 
  private:
-  Eigen::Vector3d lubricationOn(std::size_t i);
+  Eigen::Vector3d lubricationOn(const dem::Particles& P, std::size_t i, const std::vector<int>& near);
   double viscosityNear(const Eigen::Vector3d& x_m);
   template <class Gap>
-  void forEachGap(std::size_t i, double cutoff_m, Gap gap) const;
+  void forEachGap(const dem::Particles& P, std::size_t i, const std::vector<int>& near, double cutoff_m, Gap gap) const;
+  void subcycleInSlabs(const std::vector<Eigen::Vector3d>& torque, double dt);
   void prepareLubrication();
   void findNearStones();
 
@@ -86,6 +96,7 @@ class ResolvedCoupling {
   std::vector<std::vector<int>> nearStones_;  // per stone: the stones its gaps may reach this fluid step
   double nearRange_m_ = 0.0;                  // ... the gap below which they are listed
   std::vector<Eigen::Vector3d> midpoints_;    // scratch of prepareLubrication
+  std::unique_ptr<DemSlabs> slabs_;           // ResolvedParams::demSlabs on several blocks; else null
 };
 
 }  // namespace ballast::coupling

@@ -162,6 +162,7 @@ void Simulation::buildStones(const CheckpointData* restart) {
     p.averageTwoSteps = scene_.coupling.averageTwoSteps;
     p.lubrication = scene_.coupling.lubrication;
     p.walls = stones_->walls();
+    p.demSlabs = scene_.coupling.demSlabs;
     resolved_ = std::make_unique<ResolvedCoupling>(*fluid_, stones_->world(), p);
     return;
   }
@@ -248,7 +249,7 @@ void Simulation::writeCheckpoint() {
   d.sceneToml = scene_.resolvedToml;
   d.fluid = fluid_->saveState();
   if (stones_) {
-    d.world = (coupling_ ? coupling_->wholeWorld() : stones_->world()).exportState();  // collective with DEM slabs
+    d.world = (coupling_ ? coupling_->wholeWorld() : resolved_->wholeWorld()).exportState();  // collective with DEM slabs
     d.coupling = {stones_->bedTopCentre_m()};
     const auto c = coupling_ ? coupling_->exportState() : resolved_->exportState();
     d.coupling.insert(d.coupling.end(), c.begin(), c.end());
@@ -350,7 +351,8 @@ void Simulation::writeSummary(const RunResult& r) {
   }
   const double clamped = coupling_ ? sumOverBlocks(double(coupling_->voidFraction().clampedCells())) : 0.0;
   // Stones that changed rank in the DEM sub-steps (coupling.dem_decomposition = "slabs").
-  const double slabMoves = coupling_ ? sumOverBlocks(double(coupling_->stonesMoved())) : 0.0;
+  const double slabMoves = coupling_ ? sumOverBlocks(double(coupling_->stonesMoved()))
+                           : resolved_ ? sumOverBlocks(double(resolved_->stonesMoved())) : 0.0;
   if (!root()) return;
   const auto& d = derived_;
   const auto& n = d.cells;

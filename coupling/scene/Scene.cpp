@@ -149,9 +149,6 @@ CouplingSettings readCoupling(CaseReader& r) {
   CouplingSettings c;
   c.resolved = r.choice("coupling.route", {"unresolved", "resolved"}, "unresolved") == "resolved";
   c.demSlabs = r.choice("coupling.dem_decomposition", {"replicated", "slabs"}, "replicated") == "slabs";
-  if (c.resolved && c.demSlabs)
-    throw CaseError(r.source() + ": coupling.dem_decomposition = \"slabs\" is built for the unresolved route only (the "
-                    "resolved route's lubrication and momentum exchange read every stone each sub-step): use \"replicated\"");
   if (c.resolved) {
     c.bouzidi = r.choice("coupling.sphere_boundary", {"bouzidi", "simple"}, "bouzidi") == "bouzidi";
     c.lubrication = r.boolean("coupling.lubrication", true);

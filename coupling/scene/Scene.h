@@ -79,7 +79,7 @@ struct CouplingSettings {
   double voidFractionMin = 0.05;          // coupling.void_fraction_min
   int demSubsteps = 0;                    // coupling.dem_substeps (0: as few as the DEM allows)
   // coupling.dem_decomposition = "replicated" | "slabs": under ballast-mpi, every rank integrates
-  // every stone, or only those of its slab of the pipe (unresolved route; same results)
+  // every stone, or only those of its slab of the pipe (both routes; same results)
   bool demSlabs = false;
 };
 

@@ -134,6 +134,27 @@ struct Arrivals {
   }
 };
 
+// Stone i as a ghost for each neighbour within the halo of whose face it lies.
+void copyNearFaces(const World& w, std::size_t i, const Slab& slab, double halo_m, bool below, bool above, Message (&to)[2]) {
+  const double z = w.particles().position[i].z();
+  for (int side : {0, 1}) {
+    const bool near = side == 0 ? below && z < slab.zLow_m + halo_m : above && z >= slab.zHigh_m - halo_m;
+    if (!near) continue;
+    put(to[side].ghosts, w.copyOf(i));
+    ++to[side].ghostCount;
+  }
+}
+
+// Sends both messages and reads what the neighbours sent.
+Arrivals swap(SlabExchange& neighbours, const Message (&to)[2]) {
+  std::vector<double> fromBelow, fromAbove;
+  neighbours.exchange(to[0].joined(), to[1].joined(), fromBelow, fromAbove);
+  Arrivals in;
+  in.read(fromBelow);
+  in.read(fromAbove);
+  return in;
+}
+
 // Values of one stone's row in a piece: every per-stone array of Particles, in forEachArray's order.
 template <class T>
 constexpr std::size_t valuesOf() {
@@ -233,18 +254,9 @@ void DistributedWorld::exchange() {
       keep.insert(p.id[i]);
       continue;
     }
-    for (int side : {0, 1}) {
-      const bool near = side == 0 ? below && z < slab_.zLow_m + halo_m_ : above && z >= slab_.zHigh_m - halo_m_;
-      if (!near) continue;
-      put(to[side].ghosts, world_.copyOf(i));
-      ++to[side].ghostCount;
-    }
+    copyNearFaces(world_, i, slab_, halo_m_, below, above, to);
   }
-  std::vector<double> fromBelow, fromAbove;
-  neighbours_->exchange(to[0].joined(), to[1].joined(), fromBelow, fromAbove);
-  Arrivals in;
-  in.read(fromBelow);
-  in.read(fromAbove);
+  const Arrivals in = swap(*neighbours_, to);
 
   for (std::size_t i : leaving) world_.setGhost(i, true);
   for (const auto& s : in.ghosts) keep.insert(s.id);
@@ -289,6 +301,22 @@ void DistributedWorld::exchange() {
   world_.replaceContactsOf(ids, in.pairs, in.walls);
   traffic_.moved += in.moving.size();
   traffic_.contactRecords += in.pairs.size() + in.walls.size();
+}
+
+void DistributedWorld::refreshGhosts() {
+  const Particles& p = world_.particles();
+  const bool below = neighbours_->linked(SlabExchange::Below), above = neighbours_->linked(SlabExchange::Above);
+  Message to[2];
+  for (std::size_t i = 0; i < p.size(); ++i)
+    if (!world_.isGhost(i)) copyNearFaces(world_, i, slab_, halo_m_, below, above, to);
+  const Arrivals in = swap(*neighbours_, to);
+  std::unordered_map<std::int64_t, std::size_t> index;
+  for (std::size_t i = 0; i < p.size(); ++i)
+    if (world_.isGhost(i)) index.emplace(p.id[i], i);
+  // A stone sent but not held here moved into the neighbour from its far side in this step: it is
+  // at least an inner slab (>= the halo) away from this slab's stones, and nothing here reads it.
+  for (const auto& s : in.ghosts)
+    if (const auto it = index.find(s.id); it != index.end()) world_.overwriteMotion(it->second, s);
 }
 
 // [time, step, next id, contacts (0/1), started collisions since the last piece (total, in the

@@ -37,6 +37,10 @@ class DistributedWorld {
   // state is not their owners' (they were kicked with this slab's partial forces): read owned
   // stones only.
   void step(double dt_s);
+  // After a step: every ghost takes its owner's motion (the step's last kick gave it this slab's
+  // partial forces), for loads that read a neighbour's velocity between steps (the resolved
+  // route's lubrication). One more exchange with both neighbours.
+  void refreshGhosts();
 
   World& world() { return world_; }
   const World& world() const { return world_; }

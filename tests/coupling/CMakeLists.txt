@@ -173,8 +173,18 @@ if(BALLAST_MPI AND PVPYTHON)
       COMMAND ${mpi_run} ${PROJECT_SOURCE_DIR}/tests/coupling/run/tiny_resolved_pipe.toml resolved_ranks_run_${np} 0.2 0.4 ${np}
       WORKING_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR})
   endforeach()
+  # The same in DEM slabs (coupling/parallel/DemSlabs.h): the lubrication of each stone on its
+  # owner, its partners found by id among the slab's stones and ghosts, whose velocities are
+  # refreshed after every DEM step.
+  foreach(np 2 4)
+    add_test(NAME ballast_resolved_stones_in_slabs_on_${np}_ranks
+      COMMAND ${mpi_run} ${PROJECT_SOURCE_DIR}/tests/coupling/run/tiny_resolved_pipe.toml resolved_slabs_run_${np} 0.2 0.4 ${np}
+        --set coupling.dem_decomposition=slabs
+      WORKING_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR})
+  endforeach()
   set_tests_properties(ballast_run_on_two_ranks ballast_stones_on_2_ranks ballast_stones_on_4_ranks
     ballast_stones_in_slabs_on_2_ranks ballast_stones_in_slabs_on_4_ranks
+    ballast_resolved_stones_in_slabs_on_2_ranks ballast_resolved_stones_in_slabs_on_4_ranks
     ballast_resolved_stones_on_2_ranks ballast_resolved_stones_on_4_ranks PROPERTIES
     LABELS "mpi;paraview" TIMEOUT 300
     ENVIRONMENT "OMP_NUM_THREADS=1;OMPI_ALLOW_RUN_AS_ROOT=1;OMPI_ALLOW_RUN_AS_ROOT_CONFIRM=1")

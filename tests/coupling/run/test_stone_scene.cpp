@@ -141,8 +141,6 @@ TEST(StoneScene, RefusesBadStoneInputNamingTheKey) {
   EXPECT_NE(errorOf({"coupling.drag=\"stokes\""}).find("coupling.drag"), std::string::npos);
   EXPECT_NE(errorOf({"domain.periodic_z=true"}).find("[stones] needs"), std::string::npos);
   EXPECT_NE(errorOf({"coupling.dem_decomposition=\"stripes\""}).find("coupling.dem_decomposition"), std::string::npos);
-  const std::string resolvedSlabs = errorOf({"coupling.route=\"resolved\"", "coupling.dem_decomposition=\"slabs\""});
-  EXPECT_NE(resolvedSlabs.find("unresolved route only"), std::string::npos) << resolvedSlabs;
 }
 
 // The resolved route on 2 cells per stone diameter went unstable at its first steps: refused now,
