@@ -129,7 +129,7 @@ class World {
   void importState(const WorldState& state);
   // The stones and the bookkeeping of `state` without its contacts: a coupling whose DEM slabs
   // integrate the stones on several ranks keeps its whole World as their mirror between joins
-  // (coupling/unresolved/UnresolvedCoupling.h). Until the next importState, whatever steps this
+  // (coupling/parallel/DemSlabs.h). Until the next importState, whatever steps this
   // World or reads its contacts (energies, wall forces, counts, records, checkpoint) throws
   // std::logic_error.
   void importStones(const WorldState& state);

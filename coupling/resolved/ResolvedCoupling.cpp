@@ -1,6 +1,5 @@
 #include "coupling/resolved/ResolvedCoupling.h"
 
-#include <algorithm>
 #include <cmath>
 #include <limits>
 #include <unordered_map>
@@ -201,7 +200,6 @@ void ResolvedCoupling::step() {
 // every DEM step, DemSlabs' refreshGhosts).
 void ResolvedCoupling::subcycleInSlabs(const std::vector<Eigen::Vector3d>& torque, double dt) {
   const std::vector<std::int64_t> ids = world_.particles().id;
-  auto start = [&](std::int64_t id) { return std::size_t(std::lower_bound(ids.begin(), ids.end(), id) - ids.begin()); };
   dem::World& part = slabs_->slabWorld();
   std::unordered_map<std::int64_t, int> held;
   std::vector<int> near;
@@ -211,7 +209,7 @@ void ResolvedCoupling::subcycleInSlabs(const std::vector<Eigen::Vector3d>& torqu
     for (std::size_t i = 0; i < Q.size(); ++i) held.emplace(Q.id[i], int(i));
     for (std::size_t i = 0; i < Q.size(); ++i) {
       if (part.isGhost(i)) continue;
-      const std::size_t k = start(Q.id[i]);
+      const std::size_t k = dem::indexInAscendingIds(ids, Q.id[i]);
       Eigen::Vector3d F = totalForce_[k];
       if (p_.lubrication) {
         near.clear();

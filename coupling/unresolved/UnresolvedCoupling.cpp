@@ -353,7 +353,7 @@ void UnresolvedCoupling::setSubstepLoads(dem::World& dem, const std::vector<std:
   const auto& P = dem.particles();
   for (std::size_t i = 0; i < P.size(); ++i) {
     if (dem.isGhost(i)) continue;
-    const std::size_t k = std::size_t(std::lower_bound(idsAtStart.begin(), idsAtStart.end(), P.id[i]) - idsAtStart.begin());
+    const std::size_t k = dem::indexInAscendingIds(idsAtStart, P.id[i]);
     const StoneKinematics kin{P.velocity[i], P.angularVelocity[i], 2.0 * P.radius[i]};
     Eigen::Vector3d T;
     const Eigen::Vector3d F = beta_[k] * (uNew_[k] + seen_[k] - kin.velocity) + lifts(local_[k], kin, &T);
@@ -395,7 +395,7 @@ void UnresolvedCoupling::subcycle() {
   pending_.assign(P.size(), Eigen::Vector3d::Zero());
   std::vector<Eigen::Vector3d> seen(P.size());
   for (std::size_t i = 0; i < P.size(); ++i) {
-    const std::size_t k = std::size_t(std::lower_bound(ids.begin(), ids.end(), P.id[i]) - ids.begin());
+    const std::size_t k = dem::indexInAscendingIds(ids, P.id[i]);
     const Eigen::Vector3d received = P.externalImpulse[i] / p_.dt_s - body_[k];
     balance_.toStones += received;
     balance_.fromFluid += explicit_[k] + implicit_[k];

@@ -53,6 +53,17 @@ void put(std::vector<double>& m, std::int64_t a, std::int64_t b, const ContactSt
   put(m, c.rollingTorque);
 }
 
+// A list of contact records: its count, then (the two keys, the history) each.
+void put(std::vector<double>& m, const std::vector<StoneContactRecord>& records) {
+  m.push_back(double(records.size()));
+  for (const auto& c : records) put(m, c.idA, c.idB, c.state);
+}
+
+void put(std::vector<double>& m, const std::vector<WallContactRecord>& records) {
+  m.push_back(double(records.size()));
+  for (const auto& c : records) put(m, c.id, c.wall, c.state);
+}
+
 class Reader {
  public:
   explicit Reader(const std::vector<double>& m, std::size_t at = 0) : m_(m), k_(at) {}
@@ -87,6 +98,20 @@ class Reader {
     c.rollingTorque = vector();
     return c;
   }
+  // A list put(m, records) wrote, appended to `out`.
+  void read(std::vector<StoneContactRecord>& out) {
+    for (std::size_t n = count(kContactValues); n > 0; --n) {
+      const auto a = std::int64_t(next()), b = std::int64_t(next());
+      out.push_back({a, b, contact()});
+    }
+  }
+  void read(std::vector<WallContactRecord>& out) {
+    for (std::size_t n = count(kContactValues); n > 0; --n) {
+      const auto id = std::int64_t(next());
+      const auto wall = std::int32_t(next());
+      out.push_back({id, wall, contact()});
+    }
+  }
   bool done() const { return k_ == m_.size(); }
   // Passes over n values (checked) and returns where they start.
   std::size_t skip(std::size_t n) {
@@ -120,15 +145,8 @@ struct Arrivals {
     for (std::size_t n = r.count(kStoneValues); n > 0; --n) ghosts.push_back(r.stone());
     for (std::size_t n = r.count(kStoneValues); n > 0; --n) {
       moving.push_back(r.stone());
-      for (std::size_t c = r.count(kContactValues); c > 0; --c) {
-        const auto a = std::int64_t(r.next()), b = std::int64_t(r.next());
-        pairs.push_back({a, b, r.contact()});
-      }
-      for (std::size_t c = r.count(kContactValues); c > 0; --c) {
-        const auto id = std::int64_t(r.next());
-        const auto wall = std::int32_t(r.next());
-        walls.push_back({id, wall, r.contact()});
-      }
+      r.read(pairs);
+      r.read(walls);
     }
     if (!r.done()) throw std::runtime_error("DistributedWorld: a neighbour's message is longer than its counts");
   }
@@ -204,9 +222,13 @@ DistributedWorld::DistributedWorld(World& world, Slab slab, double halo_m, std::
   const bool lowest = !neighbours_->linked(SlabExchange::Below);
   world_.splitBookkeeping(owned_kg + (lowest ? world_.removal().inserted_mass_kg - present_kg : 0.0), lowest);
   world_.eraseStones(drop);
-  logAtSplit_ = world_.removal().log.size();
-  collisionsAtSplit_ = world_.collisions().total;
-  windowAtSplit_ = world_.collisions().in_window;
+  markReported();
+}
+
+void DistributedWorld::markReported() {
+  logReported_ = world_.removal().log.size();
+  collisionsReported_ = world_.collisions().total;
+  windowReported_ = world_.collisions().in_window;
 }
 
 bool DistributedWorld::owns(double z) const {
@@ -243,12 +265,8 @@ void DistributedWorld::exchange() {
     if (moveTo >= 0) {
       Message& m = to[moveTo];
       put(m.moving, world_.copyOf(i));
-      const auto pairs = world_.stoneContactsOf(p.id[i]);
-      m.moving.push_back(double(pairs.size()));
-      for (const auto& c : pairs) put(m.moving, c.idA, c.idB, c.state);
-      const auto walls = world_.wallContactsOf(p.id[i]);
-      m.moving.push_back(double(walls.size()));
-      for (const auto& c : walls) put(m.moving, c.id, c.wall, c.state);
+      put(m.moving, world_.stoneContactsOf(p.id[i]));
+      put(m.moving, world_.wallContactsOf(p.id[i]));
       ++m.movingCount;
       leaving.push_back(i);
       keep.insert(p.id[i]);
@@ -325,8 +343,8 @@ void DistributedWorld::refreshGhosts() {
 std::vector<double> DistributedWorld::ownedPiece(bool contacts) {
   const Particles& p = world_.particles();
   std::vector<double> m{world_.time_s(), double(world_.stepCount()), double(world_.nextId()), contacts ? 1.0 : 0.0,
-                        double(world_.collisions().total - collisionsAtSplit_),
-                        double(world_.collisions().in_window - windowAtSplit_), double(ownedCount())};
+                        double(world_.collisions().total - collisionsReported_),
+                        double(world_.collisions().in_window - windowReported_), double(ownedCount())};
   std::unordered_set<std::int64_t> owned;
   for (std::size_t i = 0; i < p.size(); ++i) {
     if (world_.isGhost(i)) continue;
@@ -336,19 +354,15 @@ std::vector<double> DistributedWorld::ownedPiece(bool contacts) {
   if (contacts) {
     std::vector<StoneContactRecord> pairs = world_.touchingStoneContacts();
     std::erase_if(pairs, [&](const StoneContactRecord& c) { return !owned.count(c.idA); });  // evaluated from the lower id
-    m.push_back(double(pairs.size()));
-    for (const auto& c : pairs) put(m, c.idA, c.idB, c.state);
+    put(m, pairs);
     std::vector<WallContactRecord> walls = world_.touchingWallContacts();
     std::erase_if(walls, [&](const WallContactRecord& c) { return !owned.count(c.id); });
-    m.push_back(double(walls.size()));
-    for (const auto& c : walls) put(m, c.id, c.wall, c.state);
+    put(m, walls);
   }
   const auto& log = world_.removal().log;
-  m.push_back(double(log.size() - logAtSplit_));
-  for (std::size_t k = logAtSplit_; k < log.size(); ++k) m.insert(m.end(), {log[k].time_s, double(log[k].id), log[k].mass_kg});
-  logAtSplit_ = log.size();
-  collisionsAtSplit_ = world_.collisions().total;
-  windowAtSplit_ = world_.collisions().in_window;
+  m.push_back(double(log.size() - logReported_));
+  for (std::size_t k = logReported_; k < log.size(); ++k) m.insert(m.end(), {log[k].time_s, double(log[k].id), log[k].mass_kg});
+  markReported();
   return m;
 }
 
@@ -361,6 +375,7 @@ void joinSlabs(World& whole, const std::vector<double>& pieces) {
   st.collisions = whole.collisions();
   st.removal = whole.removal();
   st.forces_valid = true;
+  const std::size_t row = rowValues();
   std::vector<std::size_t> rows;  // where each stone's row starts in `pieces`
   std::vector<RemovalRecord> logged;
   Reader r(pieces);
@@ -373,16 +388,8 @@ void joinSlabs(World& whole, const std::vector<double>& pieces) {
       throw std::runtime_error("joinSlabs: the slabs' pieces are of different steps or kinds");
     st.collisions.total += std::uint64_t(r.next());
     st.collisions.in_window += std::uint64_t(r.next());
-    for (std::size_t n = r.count(rowValues()); n > 0; --n) rows.push_back(r.skip(rowValues()));
-    for (std::size_t n = contacts ? r.count(kContactValues) : 0; n > 0; --n) {
-      const auto a = std::int64_t(r.next()), b = std::int64_t(r.next());
-      st.stoneContacts.push_back({a, b, r.contact()});
-    }
-    for (std::size_t n = contacts ? r.count(kContactValues) : 0; n > 0; --n) {
-      const auto id = std::int64_t(r.next());
-      const auto wall = std::int32_t(r.next());
-      st.wallContacts.push_back({id, wall, r.contact()});
-    }
+    for (std::size_t n = r.count(row); n > 0; --n) rows.push_back(r.skip(row));
+    if (contacts) r.read(st.stoneContacts), r.read(st.wallContacts);
     for (std::size_t n = r.count(3); n > 0; --n) {
       const double t = r.next();
       const auto id = std::int64_t(r.next());

@@ -62,14 +62,16 @@ class DistributedWorld {
  private:
   void exchange();
   bool owns(double z) const;
+  void markReported();
 
   World& world_;
   Slab slab_;
   double halo_m_;
   std::shared_ptr<SlabExchange> neighbours_;
   Traffic traffic_;
-  std::size_t logAtSplit_ = 0;  // outlet log entries and started collisions at the split or the last piece
-  std::uint64_t collisionsAtSplit_ = 0, windowAtSplit_ = 0;
+  // Outlet log entries and started collisions already counted: at the split, or in the last piece.
+  std::size_t logReported_ = 0;
+  std::uint64_t collisionsReported_ = 0, windowReported_ = 0;
 };
 
 // Sets `whole`, the World the slabs were split from (as it was at the split or the last join), to

@@ -3,6 +3,7 @@
 // array; `id` is the persistent identity (indices change when stones are removed).
 #include <Eigen/Geometry>
 
+#include <algorithm>
 #include <cstdint>
 #include <vector>
 
@@ -63,6 +64,13 @@ struct Particles {
   // Removes every stone with remove[i] != 0, keeping the order of the others.
   void eraseMarked(const std::vector<char>& remove);
 };
+
+// The index of stone `id` in `ids`, which lists ids in ascending order (as a World that was never
+// split holds them: stones come with rising ids and removals keep the order). A coupling finds
+// there the per-step data of a stone it meets in a slab of the DEM, where the order is another.
+inline std::size_t indexInAscendingIds(const std::vector<std::int64_t>& ids, std::int64_t id) {
+  return std::size_t(std::lower_bound(ids.begin(), ids.end(), id) - ids.begin());
+}
 
 // Each stone's index at the start of a coupling step, followed by id across the removals of its
 // DEM sub-steps (eraseMarked keeps the order of the stones left, so one forward scan finds them):

@@ -33,7 +33,7 @@ class PlaneExchange {
   // arrives unchanged).
   virtual void sumOverBlocks(std::vector<double>& /*values*/) const {}
   // Every block's `mine`, concatenated in block order, on every block (the DEM's slabs joined
-  // after its sub-steps, coupling/unresolved/UnresolvedCoupling.cpp).
+  // after its sub-steps, coupling/parallel/DemSlabs.cpp).
   virtual std::vector<double> gatherOverBlocks(const std::vector<double>& mine) const { return mine; }
   // Which block this is among blockCount() (MPI: its rank) and where block b lies in a global grid
   // of `cells`, so that a run can name the pieces of its output and let one block write the rest.
