@@ -24,6 +24,7 @@ CellFlags voxelize(const Block& b, const Geometry& g, const PlaneExchange& halo)
   const auto n = g.cells();
   const auto periodic = g.periodic();
   for (std::size_t i = 0; i < b.cellCount(); ++i) {
+    if (b.isRowPadding(i)) continue;  // stays Wall: no cell links to it
     auto c = global(b, i);
     for (int a = 0; a < 3; ++a)
       if (periodic[a]) c[a] = (c[a] % n[a] + n[a]) % n[a];

@@ -18,6 +18,10 @@
 //     not converge are collided again, scalar, after the loop, from a copy of their inputs (in
 //     place, the loop has overwritten them). This needs the kernels compiled with
 //     -fno-math-errno -fno-trapping-math (BALLAST_KERNEL_FLAGS).
+//   - Each run is split where its cells start a cache line (a scalar head of at most a line, then
+//     the vector loop); with the rows padded to whole lines (lbm/grid/Block.h) a step from the
+//     Streamed layout then loads and stores whole lines in every direction, a step from Collided
+//     in those without an x component.
 //   - In place, cell x reads and writes the same Q slots and no other cell touches them
 //     (PopulationView.h), so the iterations are independent, as ivdep promises.
 //   - The moments, equilibria and collisions work on opposite pairs and leave out the terms of
@@ -25,6 +29,7 @@
 //     AVX-512 instructions per 8 D3Q19 cells.
 //   - Ordinary stores. Non-temporal stores through a line buffer were tried and were slower here
 //     at every size and thread count (docs/performance.md).
+#include <algorithm>
 #include <cstddef>
 #include <cstdint>
 #include <vector>
@@ -80,7 +85,13 @@ struct StreamCollide {
             }
             int e = x + 1;
             while (e < nx && fl[row + e] == CellType::Fluid) ++e;
-            run(s, row + x, e - x, shearRate, settled.data(), inputs.data(), nx);
+            // Split the run where its cells start a cache line (a multiple of the rows' padding:
+            // a line of doubles, half a line of floats; a whole row is never split). From there on
+            // a step that reads and writes its own cell's slots (from Streamed) moves whole lines.
+            constexpr int pad = Block::rowPad;
+            const int head = std::min(e - x, int((pad - (row + x) % pad) % pad));
+            if (head > 0) run(s, row + x, head, shearRate, settled.data(), inputs.data(), nx);
+            if (x + head < e) run(s, row + x + head, e - x - head, shearRate, settled.data(), inputs.data(), nx);
             x = e;
           }
         }

@@ -9,6 +9,7 @@ ballast_test(lbm_tests LABEL unit LIBS ballast_lbm SOURCES
   test_tgv1600.cpp
   kernel/test_stream_collide.cpp
   grid/test_in_place_streaming.cpp
+  grid/test_row_padding.cpp
   turbulence/test_k_epsilon.cpp
   turbulence/test_k_epsilon_porous.cpp
   turbulence/test_wale.cpp)

@@ -26,7 +26,7 @@ SphereMapping::SphereMapping(const lbm::Fluid& fluid)
       across_(fluid.halo()->blockCount() > 1) {}
 
 bool SphereMapping::inGhostPlane(const lbm::Block& b, std::size_t i) {
-  const int z = b.coords(i)[2];
+  const int z = b.zOf(i);
   return z < 0 || z >= b.size[2];
 }
 
@@ -77,7 +77,7 @@ double SphereMapping::populationOf(const lbm::Fluid& fluid, int q, std::size_t i
   const auto& b = fluid.block();
   if (!sharedFluid(fluid, i)) return fluid.population(q, i);
   const std::size_t plane = std::size_t(b.sx()) * b.sy();
-  const auto& from = ghostFrom_[b.coords(i)[2] < 0 ? 0 : 1];
+  const auto& from = ghostFrom_[b.zOf(i) < 0 ? 0 : 1];
   const std::size_t at = (i % plane) * std::size_t(fluid.lattice().Q) + std::size_t(q);
   if (at >= from.size()) throw std::logic_error("sphere mapping: a refill read a ghost cell whose populations were not sent");
   return from[at];

@@ -44,10 +44,9 @@ const std::vector<HydroLoad>& MomentumExchange::apply(lbm::Fluid& fluid, const s
     offset_[s + 1] = offset_[s] + std::size_t(int(std::ceil(z + r)) + 1 - firstPlane_[s]) * 6;  // to ceil(z + r)
   }
   planes_.assign(offset_.back(), 0.0);
-  const std::size_t planeCells = std::size_t(b.sx()) * b.sy();  // z = index / planeCells - ghost (Block::index)
   for (long k = 0; k < n; ++k) {
     const std::size_t s = std::size_t(sphereOf[std::size_t(k)]);
-    const int plane = int(links[std::size_t(k)].cell / planeCells) - lbm::Block::ghost + b.origin[2] - firstPlane_[s];
+    const int plane = b.zOf(links[std::size_t(k)].cell) + b.origin[2] - firstPlane_[s];
     const std::size_t at = offset_[s] + std::size_t(plane) * 6;
     if (plane < 0 || at >= offset_[s + 1]) throw std::logic_error("momentum exchange: a link's fluid cell lies outside its sphere's planes");
     double* slot = &planes_[at];
