@@ -147,7 +147,12 @@ RunResult runModel(const FluidModel& m, int n, int threads, const Options& o, bo
     if (keep) fluid->observeNextStep();
     fluid->step();
   };
-  step(), step();  // warm-up (page faults of both lattices, caches)
+  // Warm-up: the page faults of both lattices, the caches, and the start from equilibrium. A
+  // power law's Newton solve starts from each cell's last shear rate; in the first ~6 steps the
+  // non-equilibrium stress is still building up and most cells need the scalar solve (64^3, 2
+  // threads, 2026-12-25: 94 % of the cells deferred in steps 0-3, 52 % in step 4, 5 % in step 5,
+  // under 0.4 % from step 6 on), which a run leaves behind at its start.
+  for (int w = 0; w < 10; ++w) step();
   double t = omp_get_wtime();
   step();
   const double t1 = std::max(omp_get_wtime() - t, 1e-6);

@@ -60,15 +60,16 @@ struct LocalRelaxation {
       const Branch b = branch(P, i);
       if (b.constant) return onConstantBranch(b.nu, b.P, i);
       auto [g, lo, hi] = start(b.P, guess);
-      for (int it = 0; it < maxIterations && !newtonStep(b.P, g, lo, hi, i);) ++it;
+      for (int it = 0; it < maxIterations && !newtonStep(b.P, g, lo, hi, i, viscosity);) ++it;
       return {b.P / g, g};  // h(g) = g tau - P = 0
     }
   }
 
   // The same as solve() without branches, for the kernel's vectorised loop: on the power-law
   // branch at most VectorIterations Newton steps from the guess (each state frozen once it has
-  // converged, so a settled cell gets exactly solve()'s iterates). `settled` is false where they
-  // did not converge: the kernel then calls solve() for that cell.
+  // converged), with the power law expanded about the start (one pow per cell; the expansion is
+  // as exact as pow within 2 % of the start, PowerLawViscosity::near). `settled` is false where
+  // the steps did not converge or left that range: the kernel then calls solve() for that cell.
   struct Attempt {
     Relaxed r;
     bool settled;
@@ -79,17 +80,18 @@ struct LocalRelaxation {
     } else {
       const Branch b = branch(P, i);
       auto [g, lo, hi] = start(b.P, guess);
+      const auto law = viscosity.near(g);
       bool done = false;
 #pragma GCC unroll 8
       for (int it = 0; it < VectorIterations; ++it) {
         double gn = g, lon = lo, hin = hi;
-        const bool converged = newtonStep(b.P, gn, lon, hin, i);
+        const bool converged = newtonStep(b.P, gn, lon, hin, i, law);
         g = done ? g : gn, lo = done ? lo : lon, hi = done ? hi : hin;
         done = done || converged;
       }
       const Relaxed c = onConstantBranch(b.nu, b.P, i);
       const double gammaDot = b.constant ? c.gammaDot : g, tau = b.constant ? c.tau : b.P / g;
-      return {{tau, gammaDot}, b.constant || done};
+      return {{tau, gammaDot}, b.constant || (done && law.accurate(g))};
     }
   }
 
@@ -128,9 +130,11 @@ struct LocalRelaxation {
 
   // One safeguarded Newton step for h(g) = g (1/2 + 3 nu(g) + 3 nu_t(g)) - P on the power-law
   // branch: narrows the bracket [lo, hi] around the root, moves g, says whether it converged.
-  // Written without branches (one pow) so that the kernel's loop vectorises it.
-  bool newtonStep(double P, double& g, double& lo, double& hi, std::size_t i) const {
-    const auto v = viscosity.onPowerLaw(g);
+  // Written without branches so that the kernel's loop vectorises it. Law: the power-law branch
+  // (PowerLawViscosity, one pow) or its expansion about a nearby shear rate (no pow).
+  template <class Law>
+  bool newtonStep(double P, double& g, double& lo, double& hi, std::size_t i, const Law& law) const {
+    const auto v = law.onPowerLaw(g);
     const double h = g * (0.5 + 3.0 * (v.nu + turbulence.eddyViscosity(g, i))) - P;
     lo = h < 0.0 ? g : lo;
     hi = h > 0.0 ? g : hi;

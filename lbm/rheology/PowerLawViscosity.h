@@ -5,6 +5,7 @@
 // plateau every real slurry has; the cap is physics and is reported), and floored at nuMin
 // (paper: 0.01 Pa s, reached above gammaDot = (0.01/K)^(1/(n-1)) ~ 950 1/s for the slurry).
 #include <algorithm>
+#include <array>
 #include <cmath>
 
 // glibc's vector maths library (libmvec) has pow for SSE to AVX-512; declaring that lets GCC
@@ -30,6 +31,8 @@ struct PowerLawViscosity {
     if (n < 1.0) gLow = gammaCap(), gHigh = gammaFloor(), nuBelow = nuMax, nuAbove = nuMin;
     if (n > 1.0) gLow = gammaFloor(), gHigh = gammaCap(), nuBelow = nuMin, nuAbove = nuMax;
     if (n == 1.0) nuBelow = nuAbove = std::clamp(k, nuMin, nuMax);
+    binomial[0] = 1.0;
+    for (int m = 1; m <= seriesOrder; ++m) binomial[std::size_t(m)] = binomial[std::size_t(m - 1)] * (n - m) / m;
   }
 
   // Shear rates at which the cap and the floor take over.
@@ -56,6 +59,30 @@ struct PowerLawViscosity {
     const double raw = k * std::pow(g, n - 1.0);
     return {raw, n * raw};
   }
+
+  // The power-law branch near a shear rate g0, without pow: nu(g) = nu(g0) (1 + t)^(n-1),
+  // t = g / g0 - 1, by its binomial series to order seriesOrder. For n in (0, 2] every binomial
+  // coefficient C(n-1, m) is at most 1 in size, so for |t| <= seriesRange the truncation is below
+  // seriesRange^9 / (1 - seriesRange) = 5.3e-16 relative, the rounding of pow itself.
+  // The kernel's Newton steps use it (LocalRelaxation::attempt): one pow per cell instead of one per step.
+  static constexpr int seriesOrder = 8;
+  static constexpr double seriesRange = 0.02;
+  std::array<double, seriesOrder + 1> binomial{};  // C(n-1, m), m = 0..seriesOrder
+  struct Expansion {
+    const PowerLawViscosity& law;
+    double invG0, nu0;
+    double t(double g) const { return g * invG0 - 1.0; }
+    WithSlope onPowerLaw(double g) const {
+      const double x = t(g);
+      double sum = law.binomial[seriesOrder];
+#pragma GCC unroll 8
+      for (int m = seriesOrder - 1; m >= 0; --m) sum = sum * x + law.binomial[std::size_t(m)];
+      const double raw = nu0 * sum;
+      return {raw, law.n * raw};
+    }
+    bool accurate(double g) const { return std::abs(t(g)) <= seriesRange; }
+  };
+  Expansion near(double g0) const { return {*this, 1.0 / g0, onPowerLaw(g0).nu}; }
 };
 
 }  // namespace ballast::lbm
