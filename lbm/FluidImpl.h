@@ -270,8 +270,11 @@ class FluidImpl final : public Fluid {
     std::size_t extra = 0;
     for (const std::vector<double>* f : fields()) extra += f->size();
     if (s.size() != 2 * n + extra + 4)
-      throw std::runtime_error("checkpoint does not match this scene: " + std::to_string(s.size()) +
-                               " values, expected " + std::to_string(2 * n + extra + 4));
+      throw std::runtime_error("checkpoint does not match this scene: " + std::to_string(s.size()) + " values, expected " +
+                               std::to_string(2 * n + extra + 4) + " (2 lattices of " + std::to_string(L::Q) + " x " +
+                               std::to_string(block_.cellCount()) + " cells in the layout of lbm/grid/Block.h, " +
+                               std::to_string(extra) + " per-cell values, 4 flags): written for another grid, lattice "
+                               "or physics, or by a build before the padded rows of 2026-12-24");
     for (int l = 0; l < 2; ++l)
       for (std::size_t k = 0; k < n; ++k) lattice_[l].raw()[k] = T(s[std::size_t(l) * n + k]);
     auto at = s.begin() + std::ptrdiff_t(2 * n);

@@ -21,6 +21,9 @@
 
 #include <algorithm>
 #include <cmath>
+#include <stdexcept>
+#include <string>
+#include <vector>
 
 #include "lbm/Fluid.h"
 #include "lbm/geometry/Box.h"
@@ -111,4 +114,29 @@ TEST(RowPadding, PeriodicFlowShiftedAlongXGivesTheShiftedResult) {
       EXPECT_LT(worst, tolerance) << m.describe() << ", shift " << shift;
     }
   }
+}
+
+// A checkpoint of the layout before the padded rows (2 lattices of Q (nx+2)(ny+2)(nz+2) values,
+// the per-cell fields, 4 flags) or of another grid cannot be read into this one: loadState must
+// refuse it with both counts and the reason, and leave the fluid as it was. Reference: the sizes
+// of both layouts, computed here from the block's extents.
+TEST(RowPadding, ACheckpointOfTheOldLayoutIsRefusedWithItsCounts) {
+  const Block b({13, 4, 3});
+  FluidModel m;
+  auto f = makeFluid(m, Box({13, 4, 3}, {true, true, true}), b);
+  initShifted(*f, 13, 0);
+  const std::vector<double> current = f->saveState();
+  const std::size_t fields = current.size() - 4 - 2 * std::size_t(f->lattice().Q) * b.cellCount();
+  const std::size_t unpadded = std::size_t(13 + 2) * (4 + 2) * (3 + 2);
+  const std::vector<double> old(2 * std::size_t(f->lattice().Q) * unpadded + fields + 4, 0.0);
+  try {
+    f->loadState(old, 5);
+    FAIL() << "a checkpoint of the unpadded layout was loaded";
+  } catch (const std::runtime_error& e) {
+    const std::string what = e.what();
+    EXPECT_NE(what.find(std::to_string(old.size()) + " values, expected " + std::to_string(current.size())), std::string::npos) << what;
+    EXPECT_NE(what.find("padded rows"), std::string::npos) << what;
+  }
+  EXPECT_EQ(f->saveState(), current);
+  EXPECT_EQ(f->steps(), 0);
 }
