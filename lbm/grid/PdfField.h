@@ -1,8 +1,11 @@
 #pragma once
 // Memory layout (stated once for the whole code):
-//   structure of arrays, f[q * stride + cell], cell = (z * sy + y) * sx + x over the block
-//   including its ghost layer, sx padded to whole cache lines of doubles (lbm/grid/Block.h). Steps run in place on one such array by the AA pattern; which slot
-//   and cell hold a population between two steps is lbm/grid/PopulationView.h. A second array is
+//   structure of arrays, f[q * stride + cell], cell = lead + (z * sy + y) * sx + x over the
+//   block including its ghost layer (x, y, z counted from the ghost cell), sx padded to whole
+//   cache lines of doubles and the whole index space starting Block::lead cells in
+//   (lbm/grid/Block.h, Block::index).
+//   Steps run in place on one such array by the AA pattern; which slot and cell hold a
+//   population between two steps is lbm/grid/PopulationView.h. A second array is
 //   written only by a step whose input must be kept (Fluid::observeNextStep: output, coupling).
 //   Bytes moved per fluid cell and in-place step: Q * sizeof(T) read and the same written back
 //   to the same lines (D3Q19 double: 305 B with the 1-byte cell flag); a step into the second
