@@ -87,6 +87,12 @@ add_test(NAME report_on_fixture
   COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/analysis/check_report.sh ${CMAKE_CURRENT_SOURCE_DIR}/analysis/report_fixture.py
     ${PROJECT_SOURCE_DIR}/tools/report/report.py ${CMAKE_CURRENT_BINARY_DIR}/report_fixture)
 set_tests_properties(report_on_fixture PROPERTIES LABELS unit TIMEOUT 300)
+# The Table 2 ensemble's pick-up (tools/report/table2_ensemble.py) on synthetic residuals that are
+# linear in U, whose 0.2 crossings are known in closed form.
+add_test(NAME table2_ensemble_on_fixture
+  COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/analysis/test_table2_ensemble.py
+    ${PROJECT_SOURCE_DIR}/tools/report/table2_ensemble.py ${CMAKE_CURRENT_BINARY_DIR}/table2_ensemble_fixture)
+set_tests_properties(table2_ensemble_on_fixture PROPERTIES LABELS unit TIMEOUT 120)
 add_test(NAME ballast_report_exit_code
   COMMAND sh -c "mkdir -p report_empty && $<TARGET_FILE:ballast> report report_empty; test $? -eq 2"
   WORKING_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR})

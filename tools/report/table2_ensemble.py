@@ -1,0 +1,197 @@
+#!/usr/bin/env python3
+"""Table 2 (the paper's water experiment) from an ensemble of runs: several insertion seeds per
+held velocity (cases/results/table2_ensemble.sh writes OUT/d<D>mm/seed<S>_u<U>/, each a one-run
+`ballast sweep` folder).
+
+Per size it lists the residual mass fraction after the 10 s hold for every seed and velocity, and
+gives the pick-up velocity three ways:
+  - protocol: per seed, the lowest held velocity that left less than 0.2 (the paper's protocol,
+    Sec. 3.2, on this grid);
+  - crossing: per seed, where the residual crosses 0.2, linear between the two velocities that
+    bracket it (the first pair at or above 0.2, then below it); the ensemble's mean and its standard error;
+  - mean curve: where the seeds' mean residual crosses 0.2.
+The errors against the experiment (paper.toml [group_pickup_water]) use the crossing mean.
+Writes DOC.md and DOC.png (temp file, then rename).
+
+  python3 tools/report/table2_ensemble.py OUT --doc docs/table2_ensemble [--paper paper.toml]
+"""
+import argparse
+import glob
+import json
+import math
+import os
+import re
+import sys
+import tomllib
+
+REPO = os.path.dirname(os.path.dirname(os.path.dirname(os.path.abspath(__file__))))
+DEFAULT_PAPER = os.path.join(os.path.dirname(REPO), "shared", "reference", "paper.toml")
+CRITERION = 0.2  # the group criterion: more than 80 % of the mass out (Table 2)
+
+
+def load_runs(out):
+    """{diameter_mm: {(seed, U): residual}}, and the wall times; unfinished runs are refused."""
+    runs, walls = {}, []
+    pattern = os.path.join(out, "d*mm", "seed*_u*", "runs", "*", "summary.json")
+    for path in sorted(glob.glob(pattern)):
+        m = re.search(r"d(\d+)mm/seed(\d+)_u([0-9.]+)/", path.replace(os.sep, "/"))
+        if not m:
+            continue
+        with open(path) as f:
+            s = json.load(f)
+        if s.get("status") != "completed":
+            sys.exit(f"table2_ensemble.py: {path} ended {s.get('status')}")
+        d, seed, u = int(m.group(1)), int(m.group(2)), float(m.group(3))
+        runs.setdefault(d, {})[(seed, u)] = s["results"]["residual_mass_fraction"]
+        walls.append(s["performance"]["wall_time_s"])
+    return runs, walls
+
+
+def crossing(points):
+    """points: [(U, residual)] sorted by U. The U where the residual first falls through the
+    criterion, linear between the bracketing pair; ('<=', U0) or ('>', Umax) outside the range."""
+    if points[0][1] < CRITERION:
+        return ("<=", points[0][0])
+    for (ua, ra), (ub, rb) in zip(points, points[1:]):
+        if ra >= CRITERION > rb:
+            return ("=", ua + (ra - CRITERION) * (ub - ua) / (ra - rb))
+    return (">", points[-1][0])
+
+
+def protocol(points):
+    """The lowest held U that carried the group out, or None."""
+    return next((u for u, r in points if r < CRITERION), None)
+
+
+def mean_std(xs):
+    m = sum(xs) / len(xs)
+    s = math.sqrt(sum((x - m) ** 2 for x in xs) / (len(xs) - 1)) if len(xs) > 1 else float("nan")
+    return m, s
+
+
+def analyse(runs, paper):
+    exp = dict(zip(paper["diameters_mm"], paper["experiment_m_s"]))
+    sim = dict(zip(paper["diameters_mm"], paper["paper_simulation_m_s"]))
+    rows = []
+    for d in sorted(runs):
+        r = runs[d]
+        seeds = sorted({s for s, _ in r})
+        us = sorted({u for _, u in r})
+        per_seed = {s: sorted((u, r[(s, u)]) for u in us if (s, u) in r) for s in seeds}
+        cross = {s: crossing(p) for s, p in per_seed.items()}
+        inside = [c[1] for c in cross.values() if c[0] == "="]
+        mean_curve = sorted((u, mean_std([r[(s, u)] for s in seeds if (s, u) in r])[0]) for u in us)
+        row = dict(d=d, seeds=seeds, us=us, r=r, cross=cross, protocol={s: protocol(p) for s, p in per_seed.items()},
+                   mean_curve=mean_curve, mean_cross=crossing(mean_curve), experiment=exp.get(d), paper=sim.get(d))
+        if len(inside) == len(seeds):
+            m, sd = mean_std(inside)
+            row.update(pickup=m, sd=sd, se=sd / math.sqrt(len(inside)))
+            if row["experiment"]:
+                row["error"] = (m / row["experiment"] - 1) * 100
+        rows.append(row)
+    return rows
+
+
+def fmt_cross(c):
+    return f"{c[1]:.3f}" if c[0] == "=" else f"{c[0]} {c[1]:.3f}"
+
+
+def markdown(rows, walls, out, paper):
+    L = ["# Table 2 as an ensemble of insertion seeds", "",
+         "Written by `tools/report/table2_ensemble.py` from the runs of `sh cases/results/table2_ensemble.sh "
+         f"{out}` (unresolved route, `cases/unresolved/water_group_table2.toml`, Ganser's drag with "
+         "the shape factor 0.91, without Eq. 11; one 10 s hold per run; 1 thread each, two at a time). "
+         f"{len(walls)} runs, {sum(walls) / 60:.0f} min of run time in all "
+         f"({min(walls) / 60:.1f}-{max(walls) / 60:.1f} min each).", "",
+         "Criterion: less than 20 % of the mass left in the pipe after the hold (Table 2). "
+         "*protocol*: per seed, the lowest held velocity that carried (the paper's protocol on this grid). "
+         "*crossing*: per seed, where the residual falls through 0.2, linear between the two held "
+         "velocities around it; mean ± standard error over the seeds (± the seeds' standard deviation "
+         "in brackets). *mean curve*: where the seeds' mean residual crosses 0.2.", ""]
+    for row in rows:
+        L += [f"## {row['d']} mm", "", "| U [m/s] | " + " | ".join(f"seed {s}" for s in row["seeds"]) + " | mean | sd |",
+              "|---:|" + "---:|" * (len(row["seeds"]) + 2)]
+        for u in row["us"]:
+            vals = [row["r"].get((s, u)) for s in row["seeds"]]
+            have = [v for v in vals if v is not None]
+            m, sd = mean_std(have)
+            L.append(f"| {u:.3f} | " + " | ".join("–" if v is None else f"{v:.3f}" for v in vals)
+                     + f" | {m:.3f} | {sd:.3f} |")
+        L += ["", "| seed | protocol | crossing |", "|---:|---:|---:|"]
+        for s in row["seeds"]:
+            p = row["protocol"][s]
+            L.append(f"| {s} | {'> ' + format(row['us'][-1], '.3f') if p is None else format(p, '.3f')} | {fmt_cross(row['cross'][s])} |")
+        L.append("")
+    L += ["## Against the experiment", "",
+          "| d | pick-up, crossing mean ± se (sd) | mean curve | protocol, per seed | experiment | error | paper's simulation |",
+          "|---|---|---|---|---|---|---|"]
+    errors = []
+    for row in rows:
+        prot = ", ".join("–" if row["protocol"][s] is None else f"{row['protocol'][s]:.3f}" for s in row["seeds"])
+        if "pickup" in row:
+            pick = f"{row['pickup']:.3f} ± {row['se']:.3f} ({row['sd']:.3f})"
+        else:
+            pick = "not bracketed by every seed"
+        err = f"{row['error']:+.1f} %" if "error" in row else "–"
+        if "error" in row:
+            errors.append(abs(row["error"]))
+        L.append(f"| {row['d']} mm | {pick} | {fmt_cross(row['mean_cross'])} | {prot} | "
+                 f"{row['experiment']} | {err} | {row['paper']} |")
+    if errors:
+        L += ["", f"Mean |error| {sum(errors) / len(errors):.1f} %, max {max(errors):.1f} % over {len(errors)} sizes "
+              f"(the paper's simulation: {paper['paper_simulation_error_mean_pct']} % and "
+              f"{paper['paper_simulation_error_max_pct']} %, over 10-50 mm)."]
+    L += ["", "![residual against held velocity](table2_ensemble/residual.png)", ""]
+    return "\n".join(L)
+
+
+def plot(rows, png):
+    import matplotlib
+    matplotlib.use("Agg")
+    import matplotlib.pyplot as plt
+    fig, axes = plt.subplots(1, len(rows), figsize=(3.2 * len(rows), 3.2), sharey=True, squeeze=False)
+    for ax, row in zip(axes[0], rows):
+        for s in row["seeds"]:
+            pts = sorted((u, row["r"][(s, u)]) for u in row["us"] if (s, u) in row["r"])
+            ax.plot(*zip(*pts), "o:", ms=4, lw=0.8, label=f"seed {s}")
+        ax.plot(*zip(*row["mean_curve"]), "k-", lw=1.5, label="mean")
+        ax.axhline(CRITERION, color="grey", lw=0.8)
+        if row["experiment"]:
+            ax.axvline(row["experiment"], color="tab:red", lw=1, label="experiment")
+        if row["paper"]:
+            ax.axvline(row["paper"], color="tab:red", ls="--", lw=1, label="paper's simulation")
+        ax.set_title(f"{row['d']} mm")
+        ax.set_xlabel("held inlet velocity [m/s]")
+    axes[0][0].set_ylabel("residual mass fraction after 10 s")
+    axes[0][-1].legend(fontsize=7)
+    fig.tight_layout()
+    tmp = png + ".tmp.png"
+    fig.savefig(tmp, dpi=110)
+    os.replace(tmp, png)
+
+
+def main():
+    ap = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
+    ap.add_argument("out")
+    ap.add_argument("--doc", default="docs/table2_ensemble")
+    ap.add_argument("--paper", default=DEFAULT_PAPER)
+    a = ap.parse_args()
+    with open(a.paper, "rb") as f:
+        paper = tomllib.load(f)["group_pickup_water"]
+    runs, walls = load_runs(a.out)
+    if not runs:
+        sys.exit(f"table2_ensemble.py: no finished runs under {a.out}")
+    rows = analyse(runs, paper)
+    os.makedirs(a.doc, exist_ok=True)
+    plot(rows, os.path.join(a.doc, "residual.png"))
+    md = markdown(rows, walls, a.out, paper).replace("table2_ensemble/residual.png",
+                                                     os.path.basename(a.doc) + "/residual.png")
+    tmp = a.doc + ".md.tmp"
+    with open(tmp, "w") as f:
+        f.write(md)
+    os.replace(tmp, a.doc + ".md")
+    print(f"{a.doc}.md, {a.doc}/residual.png")
+
+
+if __name__ == "__main__":
+    main()
