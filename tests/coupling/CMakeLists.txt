@@ -118,6 +118,11 @@ if(PVPYTHON)
       sh -c "rm -rf pv_drag && $<TARGET_FILE:ballast> drag --re 10 --cells-per-diameter 8 --width 4 --length 6 --vtk-every 300 --out pv_drag && ${PVPYTHON} ${PROJECT_SOURCE_DIR}/tests/coupling/output/check_drag_series.py pv_drag/re10_n1_d8 8"
     WORKING_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR})
   set_tests_properties(paraview_opens_drag_series PROPERTIES LABELS "unit;paraview" TIMEOUT 300)
+  # tools/report/axial_balance.py on a synthetic frame whose axial balance is known by hand.
+  add_test(NAME axial_balance_on_fixture
+    COMMAND ${PVPYTHON} ${CMAKE_CURRENT_SOURCE_DIR}/analysis/test_axial_balance.py
+      ${PROJECT_SOURCE_DIR}/tools/report/axial_balance.py ${PVPYTHON} ${CMAKE_CURRENT_BINARY_DIR}/axial_balance_fixture)
+  set_tests_properties(axial_balance_on_fixture PROPERTIES LABELS "unit;paraview" TIMEOUT 120)
 endif()
 
 # The unresolved route (coupling/unresolved/): void fraction, force models, coupling loop.
