@@ -82,6 +82,7 @@ class World {
   CollisionCounter& collisions() { return collisions_; }
   const CollisionCounter& collisions() const { return collisions_; }
   const Material& material(int index) const { return pairs_.material(index); }
+  const PairCoefficients& pair(int materialA, int materialB) const { return pairs_.coefficients(materialA, materialB); }
   // Sums over this World's own stones (ghosts left out: their owners count them).
   double kineticEnergy() const;  // J, translation + rotation
   double elasticEnergy() const;  // J, Hertz normal energy of touching contacts

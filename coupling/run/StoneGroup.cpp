@@ -21,8 +21,8 @@ StoneGroup::StoneGroup(const Scene& s, const Derived& d, bool restoring) {
   dem::WorldConfig config;
   config.gravity_m_s2 = Eigen::Vector3d(0.0, 0.0, -kGravity_m_s2);
   world_ = std::make_unique<dem::World>(config, std::vector<dem::Material>{ballast, wall});
-  world_->setPairProperties(0, 0, dem::table3BallastBallast());
-  world_->setPairProperties(0, 1, dem::table3BallastWall());
+  world_->setPairProperties(0, 0, st.stoneStone);
+  world_->setPairProperties(0, 1, st.stoneWall);
   // The pipe's axis is the centre of the lattice's square cross-section (lbm/geometry/Pipe.h).
   const double dx = d.units.dx, axis = 0.5 * d.cells[0] * dx, radius = 0.5 * s.domain.diameter_m;
   dem::InnerCylinder pipe;

@@ -142,6 +142,14 @@ StoneSettings readStones(CaseReader& r, const Domain& d) {
   s.settleMaxTime_s = r.number("stones.settle_max_time_s", closed(0.0, 100.0), 5.0);
   s.seed = r.integer("stones.seed", 0, 1LL << 62, 1);
   s.liftHeight_m = r.number("stones.lift_height_m", nonNegative(d.height_m), 0.0);
+  auto pair = [&r](const std::string& prefix, dem::PairProperties p) {
+    p.restitution = r.number("stones." + prefix + "restitution", positive(1.0), p.restitution);
+    p.sliding_friction = r.number("stones." + prefix + "sliding_friction", closed(0.0, 10.0), p.sliding_friction);
+    p.rolling_friction = r.number("stones." + prefix + "rolling_friction", closed(0.0, 1.0), p.rolling_friction);
+    return p;
+  };
+  s.stoneStone = pair("", dem::table3BallastBallast());
+  s.stoneWall = pair("wall_", dem::table3BallastWall());
   return s;
 }
 

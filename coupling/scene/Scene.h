@@ -5,6 +5,7 @@
 #include <string>
 
 #include "coupling/scene/CaseReader.h"
+#include "dem/material/PairTable.h"
 #include "lbm/Fluid.h"
 #include "lbm/inlet/InletLaw.h"
 
@@ -53,6 +54,11 @@ struct StoneSettings {
   double settleMaxTime_s = 5.0;           // stones.settle_max_time_s: the bed forms before the flow
   long long seed = 1;                     // stones.seed (insertion lattice jitter)
   double liftHeight_m = 0.0;              // stones.lift_height_m: "lifted" above the settled bed top + this (0: one diameter)
+  // Contact coefficients, Table 3 unless told: stones.restitution, stones.sliding_friction,
+  // stones.rolling_friction between stones; stones.wall_restitution, ..._sliding_friction,
+  // ..._rolling_friction between a stone and the pipe wall or the screen.
+  dem::PairProperties stoneStone = dem::table3BallastBallast();
+  dem::PairProperties stoneWall = dem::table3BallastWall();
   // One stone, not a group (its pick-up is the lift, a group's is 80 % out; tools/report/report.py
   // tells them apart the same way).
   bool single() const { return count == 1; }

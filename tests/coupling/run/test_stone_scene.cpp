@@ -141,6 +141,36 @@ TEST(StoneScene, RefusesBadStoneInputNamingTheKey) {
   EXPECT_NE(errorOf({"coupling.drag=\"stokes\""}).find("coupling.drag"), std::string::npos);
   EXPECT_NE(errorOf({"domain.periodic_z=true"}).find("[stones] needs"), std::string::npos);
   EXPECT_NE(errorOf({"coupling.dem_decomposition=\"stripes\""}).find("coupling.dem_decomposition"), std::string::npos);
+  EXPECT_NE(errorOf({"stones.sliding_friction=-0.1"}).find("stones.sliding_friction"), std::string::npos);
+  EXPECT_NE(errorOf({"stones.wall_restitution=0"}).find("stones.wall_restitution"), std::string::npos);
+  EXPECT_NE(errorOf({"stones.wall_rolling_friction=1.5"}).find("stones.wall_rolling_friction"), std::string::npos);
+}
+
+// The contact coefficients reach the DEM: Table 3 of the paper unless the case file says otherwise
+// (restitution 0.35 / 0.55, sliding friction 1 / 0.5, rolling friction 0.05 / 0.15 for
+// stone-stone / stone-wall), each key on its own pair.
+TEST(StoneScene, ContactCoefficientsAreTable3UnlessTold) {
+  const fs::path out = fs::path(::testing::TempDir()) / "stone_pairs";
+  auto pairsOf = [&](std::vector<std::string> overrides) {
+    fs::remove_all(out);
+    overrides.push_back("output.vtk_every_s=0");
+    Simulation sim(stonePipe(overrides), RunOptions{out, true, false});
+    const auto& w = sim.stones()->world();
+    return std::pair{w.pair(0, 0), w.pair(0, 1)};
+  };
+  const auto [ss, sw] = pairsOf({});
+  EXPECT_EQ(ss.slidingFriction, 1.0);
+  EXPECT_EQ(ss.rollingFriction, 0.05);
+  EXPECT_EQ(sw.slidingFriction, 0.5);
+  EXPECT_EQ(sw.rollingFriction, 0.15);
+  const auto [ss2, sw2] = pairsOf({"stones.sliding_friction=0.3", "stones.wall_rolling_friction=0.2",
+                                   "stones.restitution=0.9"});
+  EXPECT_EQ(ss2.slidingFriction, 0.3);
+  EXPECT_EQ(ss2.rollingFriction, 0.05);
+  EXPECT_EQ(sw2.slidingFriction, 0.5);
+  EXPECT_EQ(sw2.rollingFriction, 0.2);
+  EXPECT_LT(ss2.dampingRatio, ss.dampingRatio);  // a livelier restitution, less damping
+  EXPECT_EQ(sw2.dampingRatio, sw.dampingRatio);
 }
 
 // The resolved route on 2 cells per stone diameter went unstable at its first steps: refused now,
