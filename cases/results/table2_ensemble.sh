@@ -9,7 +9,8 @@
 # ~3-4 min on this 2-core machine: about 75 min for the default 36 runs). Resumes (a run folder
 # with a summary.json is kept). Then tools/report/table2_ensemble.py writes DOC.md and DOC.png.
 #   sh cases/results/table2_ensemble.sh [OUT] [DOC]     (defaults out/table2_ensemble, docs/table2_ensemble)
-# Environment: BALLAST (default ./build/ballast), SEEDS (default "1 2 3"), SIZES (default "20 30 40 50").
+# Environment: BALLAST (default ./build/ballast), SEEDS (default "1 2 3"), SIZES (default "20 30 40 50"),
+# SETS (more key=value overrides for every run, e.g. "stones.wall_sliding_friction=0.25").
 set -eu
 cd "$(dirname "$0")/../.."
 out=${1:-out/table2_ensemble}
@@ -32,13 +33,15 @@ for d in ${SIZES:-20 30 40 50}; do  # the 20 mm runs first: the longest
   done
 done
 # One sweep folder per run, so that the runs are independent jobs for two workers.
-export exe out
+sets=""
+for kv in ${SETS:-}; do sets="$sets --set $kv"; done
+export exe out sets
 xargs -P 2 -L 1 sh -c '
   r="$out/d$0mm/seed$1_u$2"; mkdir -p "$out/d$0mm"
   [ -f "$r/runs/inlet.ramp_max_m_s=$2/summary.json" ] && exit 0
   OMP_NUM_THREADS=1 "$exe" sweep cases/unresolved/water_group_table2.toml -q \
     --set stones.diameter_m=$(echo "$0" | awk "{print \$1 / 1000}") --set stones.seed=$1 \
-    --set coupling.drag=ganser --set stones.shape_factor=0.91 --set coupling.magnus=false \
+    --set coupling.drag=ganser --set stones.shape_factor=0.91 --set coupling.magnus=false $sets \
     --vary inlet.ramp_max_m_s=$2 --out "$r" > "$r.log" 2>&1 || { echo "table2_ensemble.sh: $r failed, see $r.log" >&2; exit 255; }
   echo "table2_ensemble.sh: $0 mm, seed $1, $2 m/s done" >&2
 ' < "$jobs"

@@ -29,9 +29,21 @@ DEFAULT_PAPER = os.path.join(os.path.dirname(REPO), "shared", "reference", "pape
 CRITERION = 0.2  # the group criterion: more than 80 % of the mass out (Table 2)
 
 
+# The model of a run as its summary.json records it; keys a run's build did not know yet (the
+# contact coefficients before 2026-12-25) are Table 3's values.
+MODEL_KEYS = (("coupling", "drag", None), ("stones", "shape_factor", 1.0), ("coupling", "magnus", True),
+              ("stones", "sliding_friction", 1.0), ("stones", "wall_sliding_friction", 0.5))
+
+
+def model_of(summary):
+    inputs = summary.get("inputs", {})
+    return tuple(f"{sec}.{key} = {inputs.get(sec, {}).get(key, default)}" for sec, key, default in MODEL_KEYS)
+
+
 def load_runs(out):
-    """{diameter_mm: {(seed, U): residual}}, and the wall times; unfinished runs are refused."""
-    runs, walls = {}, []
+    """{diameter_mm: {(seed, U): residual}}, the wall times and the models the runs used;
+    unfinished runs are refused."""
+    runs, walls, models = {}, [], set()
     pattern = os.path.join(out, "d*mm", "seed*_u*", "runs", "*", "summary.json")
     for path in sorted(glob.glob(pattern)):
         m = re.search(r"d(\d+)mm/seed(\d+)_u([0-9.]+)/", path.replace(os.sep, "/"))
@@ -44,7 +56,8 @@ def load_runs(out):
         d, seed, u = int(m.group(1)), int(m.group(2)), float(m.group(3))
         runs.setdefault(d, {})[(seed, u)] = s["results"]["residual_mass_fraction"]
         walls.append(s["performance"]["wall_time_s"])
-    return runs, walls
+        models.add(model_of(s))
+    return runs, walls, models
 
 
 def crossing(points):
@@ -96,13 +109,15 @@ def fmt_cross(c):
     return f"{c[1]:.3f}" if c[0] == "=" else f"{c[0]} {c[1]:.3f}"
 
 
-def markdown(rows, walls, out, paper):
+def markdown(rows, walls, models, out, paper):
+    model = "; ".join("`" + "`, `".join(m) + "`" for m in sorted(models))
     L = ["# Table 2 as an ensemble of insertion seeds", "",
          "Written by `tools/report/table2_ensemble.py` from the runs of `sh cases/results/table2_ensemble.sh "
-         f"{out}` (unresolved route, `cases/unresolved/water_group_table2.toml`, Ganser's drag with "
-         "the shape factor 0.91, without Eq. 11; one 10 s hold per run; 1 thread each, two at a time). "
+         f"{out}` (unresolved route, `cases/unresolved/water_group_table2.toml`; one 10 s hold per run). "
+         f"Model, as the runs' summary.json files record it: {model}"
+         f"{' (the runs differ!)' if len(models) > 1 else ''}. "
          f"{len(walls)} runs, {sum(walls) / 60:.0f} min of run time in all "
-         f"({min(walls) / 60:.1f}-{max(walls) / 60:.1f} min each).", "",
+         f"({min(walls) / 60:.1f}-{max(walls) / 60:.1f} min each, 1 thread, two runs at a time).", "",
          "Criterion: less than 20 % of the mass left in the pipe after the hold (Table 2). "
          "*protocol*: per seed, the lowest held velocity that carried (the paper's protocol on this grid). "
          "*crossing*: per seed, where the residual falls through 0.2, linear between the two held "
@@ -137,8 +152,10 @@ def markdown(rows, walls, out, paper):
             errors.append(abs(row["error"]))
         L.append(f"| {row['d']} mm | {pick} | {fmt_cross(row['mean_cross'])} | {prot} | "
                  f"{row['experiment']} | {err} | {row['paper']} |")
+    missing = [f"{row['d']} mm" for row in rows if "error" not in row]
     if errors:
-        L += ["", f"Mean |error| {sum(errors) / len(errors):.1f} %, max {max(errors):.1f} % over {len(errors)} sizes "
+        left = f"; left out, without an ensemble pick-up: {', '.join(missing)}" if missing else ""
+        L += ["", f"Mean |error| {sum(errors) / len(errors):.1f} %, max {max(errors):.1f} % over {len(errors)} sizes{left} "
               f"(the paper's simulation: {paper['paper_simulation_error_mean_pct']} % and "
               f"{paper['paper_simulation_error_max_pct']} %, over 10-50 mm)."]
     L += ["", "![residual against held velocity](table2_ensemble/residual.png)", ""]
@@ -178,13 +195,13 @@ def main():
     a = ap.parse_args()
     with open(a.paper, "rb") as f:
         paper = tomllib.load(f)["group_pickup_water"]
-    runs, walls = load_runs(a.out)
+    runs, walls, models = load_runs(a.out)
     if not runs:
         sys.exit(f"table2_ensemble.py: no finished runs under {a.out}")
     rows = analyse(runs, paper)
     os.makedirs(a.doc, exist_ok=True)
     plot(rows, os.path.join(a.doc, "residual.png"))
-    md = markdown(rows, walls, a.out, paper).replace("table2_ensemble/residual.png",
+    md = markdown(rows, walls, models, a.out, paper).replace("table2_ensemble/residual.png",
                                                      os.path.basename(a.doc) + "/residual.png")
     tmp = a.doc + ".md.tmp"
     with open(tmp, "w") as f:

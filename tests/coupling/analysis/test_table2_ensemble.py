@@ -52,7 +52,7 @@ for s in (1, 2):
 
 paper = {"diameters_mm": [20, 50], "experiment_m_s": [0.65, 0.91], "paper_simulation_m_s": [0.70, 0.97],
          "paper_simulation_error_mean_pct": 5.61, "paper_simulation_error_max_pct": 7.69}
-runs, walls = t2.load_runs(out)
+runs, walls, models = t2.load_runs(out)
 rows = {r["d"]: r for r in t2.analyse(runs, paper)}
 check(len(walls) == 15, f"15 runs read, got {len(walls)}")
 
