@@ -5,9 +5,10 @@
 # pass's four rows sat within 0.01 of the 0.2 criterion). Model: the best pass, Ganser's drag
 # with the shape factor 0.91 of Table 1, without Eq. 11 (coupling.magnus = false). Per size three
 # velocities 0.05 m/s apart around that pass's pick-up. Each run is one 10 s hold of
-# cases/unresolved/water_group_table2.toml on 1 thread, two at a time (20 mm ~5-6 min, 30-50 mm
-# ~3-4 min on this 2-core machine: about 75 min for the default 36 runs). Resumes (a run folder
-# with a summary.json is kept). Then tools/report/table2_ensemble.py writes DOC.md and DOC.png.
+# cases/unresolved/water_group_table2.toml on 1 thread, two at a time (2-11 min per run on this
+# 2-core machine, 173 min of run time for the default 36 runs on 2026-12-25). Resumes: a run with a
+# summary.json is kept (an unstable one too: the report then stops naming it), a run with a
+# checkpoint continues from it (ballast sweep). Then tools/report/table2_ensemble.py writes DOC.md and DOC.png.
 #   sh cases/results/table2_ensemble.sh [OUT] [DOC]     (defaults out/table2_ensemble, docs/table2_ensemble)
 # Environment: BALLAST (default ./build/ballast), SEEDS (default "1 2 3"), SIZES (default "20 30 40 50"),
 # SETS (more key=value overrides for every run, e.g. "stones.wall_sliding_friction=0.25").

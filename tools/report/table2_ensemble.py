@@ -32,17 +32,19 @@ CRITERION = 0.2  # the group criterion: more than 80 % of the mass out (Table 2)
 # The model of a run as its summary.json records it; keys a run's build did not know yet (the
 # contact coefficients before 2026-12-25) are Table 3's values.
 MODEL_KEYS = (("coupling", "drag", None), ("stones", "shape_factor", 1.0), ("coupling", "magnus", True),
-              ("stones", "sliding_friction", 1.0), ("stones", "wall_sliding_friction", 0.5))
+              ("stones", "restitution", 0.35), ("stones", "sliding_friction", 1.0), ("stones", "rolling_friction", 0.05),
+              ("stones", "wall_restitution", 0.55), ("stones", "wall_sliding_friction", 0.5),
+              ("stones", "wall_rolling_friction", 0.15))
 
 
 def model_of(summary):
     inputs = summary.get("inputs", {})
-    return tuple(f"{sec}.{key} = {inputs.get(sec, {}).get(key, default)}" for sec, key, default in MODEL_KEYS)
+    return tuple(f"{sec}.{key} = {json.dumps(inputs.get(sec, {}).get(key, default))}" for sec, key, default in MODEL_KEYS)
 
 
 def load_runs(out):
-    """{diameter_mm: {(seed, U): residual}}, the wall times and the models the runs used;
-    unfinished runs are refused."""
+    """{diameter_mm: {(seed, U): residual}}, the wall times and the models the runs used; a run
+    whose summary.json says it did not complete stops the tool (a run without one is not listed)."""
     runs, walls, models = {}, [], set()
     pattern = os.path.join(out, "d*mm", "seed*_u*", "runs", "*", "summary.json")
     for path in sorted(glob.glob(pattern)):
@@ -96,6 +98,10 @@ def analyse(runs, paper):
         mean_curve = sorted((u, mean_std([r[(s, u)] for s in seeds if (s, u) in r])[0]) for u in us)
         row = dict(d=d, seeds=seeds, us=us, r=r, cross=cross, protocol={s: protocol(p) for s, p in per_seed.items()},
                    mean_curve=mean_curve, mean_cross=crossing(mean_curve), experiment=exp.get(d), paper=sim.get(d))
+        prot = [p for p in row["protocol"].values() if p is not None]
+        if len(prot) == len(seeds) and row["experiment"]:
+            row["protocol_mean"] = sum(prot) / len(prot)
+            row["protocol_error"] = (row["protocol_mean"] / row["experiment"] - 1) * 100
         if len(inside) == len(seeds):
             m, sd = mean_std(inside)
             row.update(pickup=m, sd=sd, se=sd / math.sqrt(len(inside)))
@@ -138,9 +144,9 @@ def markdown(rows, walls, models, out, paper):
             L.append(f"| {s} | {'> ' + format(row['us'][-1], '.3f') if p is None else format(p, '.3f')} | {fmt_cross(row['cross'][s])} |")
         L.append("")
     L += ["## Against the experiment", "",
-          "| d | pick-up, crossing mean ± se (sd) | mean curve | protocol, per seed | experiment | error | paper's simulation |",
-          "|---|---|---|---|---|---|---|"]
-    errors = []
+          "| d | pick-up, crossing mean ± se (sd) | mean curve | protocol, per seed | experiment | error (crossing) | error (protocol mean) | paper's simulation |",
+          "|---|---|---|---|---|---|---|---|"]
+    errors, protocol_errors = [], []
     for row in rows:
         prot = ", ".join("–" if row["protocol"][s] is None else f"{row['protocol'][s]:.3f}" for s in row["seeds"])
         if "pickup" in row:
@@ -150,14 +156,23 @@ def markdown(rows, walls, models, out, paper):
         err = f"{row['error']:+.1f} %" if "error" in row else "–"
         if "error" in row:
             errors.append(abs(row["error"]))
+        perr = f"{row['protocol_error']:+.1f} %" if "protocol_error" in row else "–"
+        if "protocol_error" in row:
+            protocol_errors.append(abs(row["protocol_error"]))
         L.append(f"| {row['d']} mm | {pick} | {fmt_cross(row['mean_cross'])} | {prot} | "
-                 f"{row['experiment']} | {err} | {row['paper']} |")
+                 f"{row['experiment']:.2f} | {err} | {perr} | {row['paper']:.2f} |")
     missing = [f"{row['d']} mm" for row in rows if "error" not in row]
     if errors:
         left = f"; left out, without an ensemble pick-up: {', '.join(missing)}" if missing else ""
         L += ["", f"Mean |error| {sum(errors) / len(errors):.1f} %, max {max(errors):.1f} % over {len(errors)} sizes{left} "
               f"(the paper's simulation: {paper['paper_simulation_error_mean_pct']} % and "
-              f"{paper['paper_simulation_error_max_pct']} %, over 10-50 mm)."]
+              f"{paper['paper_simulation_error_max_pct']} %, over 10-50 mm). The crossing interpolates between "
+              "held velocities; the paper's protocol takes the lowest carrying one of its grid, so the protocol "
+              "column is the like-for-like comparison."]
+    if protocol_errors:
+        L += ["", f"By the protocol (the seeds' mean of the lowest carrying velocity): mean |error| "
+              f"{sum(protocol_errors) / len(protocol_errors):.1f} %, max {max(protocol_errors):.1f} % "
+              f"over {len(protocol_errors)} sizes."]
     L += ["", "![residual against held velocity](table2_ensemble/residual.png)", ""]
     return "\n".join(L)
 
