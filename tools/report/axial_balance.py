@@ -12,7 +12,7 @@ once the group's lowest stone is clear of it the sum is the pipe wall's friction
   - the net, (fluid_force_z + walls - m g) / W: 0 for a group at rest or moving steadily.
 A group held by the pipe wall against an upward fluid force (a jammed plug: Janssen's arching,
 Janssen 1895; Nedderman 1992, Ch. 3) shows fluid > 1 with walls < 0 while it is clear of the screen.
-Usage: pvpython tools/report/axial_balance.py OUT_RUN PIPE_DIAMETER_M
+Usage: pvpython tools/report/axial_balance.py OUT_RUN
 """
 import glob
 import json
@@ -23,9 +23,10 @@ import numpy as np
 from paraview.vtk.util.numpy_support import vtk_to_numpy
 from vtkmodules.vtkIOXML import vtkXMLPolyDataReader
 
-folder, diameter = sys.argv[1], float(sys.argv[2])
+folder = sys.argv[1]
 summary = json.load(open(os.path.join(folder, "summary.json")))
 inputs = summary["inputs"]
+diameter = inputs["domain"]["pipe_diameter_m"]
 rho_s, rho_f = inputs["stones"]["density_kg_m3"], inputs["fluid"]["density_kg_m3"]
 screen = inputs["stones"]["screen_height_m"]
 height = inputs["domain"]["height_m"]

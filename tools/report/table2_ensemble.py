@@ -29,20 +29,21 @@ DEFAULT_PAPER = os.path.join(os.path.dirname(REPO), "shared", "reference", "pape
 CRITERION = 0.2  # the group criterion: more than 80 % of the mass out (Table 2)
 
 
-# The model of a run as its summary.json records it; keys a run's build did not know yet (the
-# contact coefficients before 2026-12-25) are Table 3's values.
-MODEL_KEYS = (("coupling", "drag", None), ("stones", "shape_factor", 1.0), ("coupling", "magnus", True),
-              ("stones", "restitution", 0.35), ("stones", "sliding_friction", 1.0), ("stones", "rolling_friction", 0.05),
-              ("stones", "wall_restitution", 0.55), ("stones", "wall_sliding_friction", 0.5),
-              ("stones", "wall_rolling_friction", 0.15))
+# The model of a run as its summary.json records it. The contact coefficients are case keys since
+# 2026-12-25; a run built before that used Table 3's (paper.toml [ballast_working]).
+MODEL_KEYS = (("coupling", "drag"), ("stones", "shape_factor"), ("coupling", "magnus"))
+CONTACT_KEYS = ("restitution", "sliding_friction", "rolling_friction")
 
 
-def model_of(summary):
+def model_of(summary, table3):
     inputs = summary.get("inputs", {})
-    return tuple(f"{sec}.{key} = {json.dumps(inputs.get(sec, {}).get(key, default))}" for sec, key, default in MODEL_KEYS)
+    keys = [(sec, key, inputs.get(sec, {}).get(key)) for sec, key in MODEL_KEYS]
+    for prefix, pair in (("", "ballast_ballast"), ("wall_", "ballast_wall")):
+        keys += [("stones", prefix + k, inputs.get("stones", {}).get(prefix + k, table3[k][pair])) for k in CONTACT_KEYS]
+    return tuple(f"{sec}.{key} = {json.dumps(value)}" for sec, key, value in keys)
 
 
-def load_runs(out):
+def load_runs(out, table3):
     """{diameter_mm: {(seed, U): residual}}, the wall times and the models the runs used; a run
     whose summary.json says it did not complete stops the tool (a run without one is not listed)."""
     runs, walls, models = {}, [], set()
@@ -58,7 +59,7 @@ def load_runs(out):
         d, seed, u = int(m.group(1)), int(m.group(2)), float(m.group(3))
         runs.setdefault(d, {})[(seed, u)] = s["results"]["residual_mass_fraction"]
         walls.append(s["performance"]["wall_time_s"])
-        models.add(model_of(s))
+        models.add(model_of(s, table3))
     return runs, walls, models
 
 
@@ -100,7 +101,7 @@ def analyse(runs, paper):
                    mean_curve=mean_curve, mean_cross=crossing(mean_curve), experiment=exp.get(d), paper=sim.get(d))
         prot = [p for p in row["protocol"].values() if p is not None]
         if len(prot) == len(seeds) and row["experiment"]:
-            row["protocol_mean"] = sum(prot) / len(prot)
+            row["protocol_mean"] = mean_std(prot)[0]
             row["protocol_error"] = (row["protocol_mean"] / row["experiment"] - 1) * 100
         if len(inside) == len(seeds):
             m, sd = mean_std(inside)
@@ -115,7 +116,7 @@ def fmt_cross(c):
     return f"{c[1]:.3f}" if c[0] == "=" else f"{c[0]} {c[1]:.3f}"
 
 
-def markdown(rows, walls, models, out, paper):
+def markdown(rows, walls, models, out, paper, image):
     model = "; ".join("`" + "`, `".join(m) + "`" for m in sorted(models))
     L = ["# Table 2 as an ensemble of insertion seeds", "",
          "Written by `tools/report/table2_ensemble.py` from the runs of `sh cases/results/table2_ensemble.sh "
@@ -173,7 +174,7 @@ def markdown(rows, walls, models, out, paper):
         L += ["", f"By the protocol (the seeds' mean of the lowest carrying velocity): mean |error| "
               f"{sum(protocol_errors) / len(protocol_errors):.1f} %, max {max(protocol_errors):.1f} % "
               f"over {len(protocol_errors)} sizes."]
-    L += ["", "![residual against held velocity](table2_ensemble/residual.png)", ""]
+    L += ["", f"![residual against held velocity]({image})", ""]
     return "\n".join(L)
 
 
@@ -209,15 +210,15 @@ def main():
     ap.add_argument("--paper", default=DEFAULT_PAPER)
     a = ap.parse_args()
     with open(a.paper, "rb") as f:
-        paper = tomllib.load(f)["group_pickup_water"]
-    runs, walls, models = load_runs(a.out)
+        reference = tomllib.load(f)
+    paper = reference["group_pickup_water"]
+    runs, walls, models = load_runs(a.out, reference["ballast_working"])
     if not runs:
         sys.exit(f"table2_ensemble.py: no finished runs under {a.out}")
     rows = analyse(runs, paper)
     os.makedirs(a.doc, exist_ok=True)
     plot(rows, os.path.join(a.doc, "residual.png"))
-    md = markdown(rows, walls, models, a.out, paper).replace("table2_ensemble/residual.png",
-                                                     os.path.basename(a.doc) + "/residual.png")
+    md = markdown(rows, walls, models, a.out, paper, os.path.basename(a.doc) + "/residual.png")
     tmp = a.doc + ".md.tmp"
     with open(tmp, "w") as f:
         f.write(md)

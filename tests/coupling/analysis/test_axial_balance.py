@@ -26,7 +26,7 @@ os.makedirs(os.path.join(work, "vtk"))
 cells, dx, D = 16, 0.015, 0.2
 axis = 0.5 * cells * dx
 json.dump({"inputs": {"stones": {"density_kg_m3": 2140.0, "screen_height_m": 0.05}, "fluid": {"density_kg_m3": 1000.0},
-                      "domain": {"height_m": 2.0}},
+                      "domain": {"height_m": 2.0, "pipe_diameter_m": D}},
            "derived": {"cells": [cells, cells, 133], "dx_m": dx}}, open(os.path.join(work, "summary.json"), "w"))
 d = 0.05
 pos = np.array([[axis, axis, 0.5], [axis + 0.02, axis, 0.56], [axis + D / 2 - d / 2, axis, 0.62]])
@@ -46,7 +46,7 @@ w = vtkXMLPolyDataWriter()
 w.SetFileName(os.path.join(work, "vtk", "stones_000000.vtp"))
 w.SetInputData(poly)
 w.Write()
-out = subprocess.run([pvpython, tool, work, str(D)], capture_output=True, text=True)
+out = subprocess.run([pvpython, tool, work], capture_output=True, text=True)
 print(out.stdout, out.stderr)
 m = re.search(r"3 stones \((\d+) at the wall\).*fluid ([-+0-9.]+), walls ([-+0-9.]+), net ([-+0-9.]+)", out.stdout)
 ok = m is not None and m.group(1) == "1" and abs(float(m.group(2)) - 1.3) < 1e-3 \

@@ -52,7 +52,10 @@ for s in (1, 2):
 
 paper = {"diameters_mm": [20, 50], "experiment_m_s": [0.65, 0.91], "paper_simulation_m_s": [0.70, 0.97],
          "paper_simulation_error_mean_pct": 5.61, "paper_simulation_error_max_pct": 7.69}
-runs, walls, models = t2.load_runs(out)
+table3 = {"restitution": {"ballast_ballast": 0.35, "ballast_wall": 0.55},
+          "sliding_friction": {"ballast_ballast": 1.0, "ballast_wall": 0.5},
+          "rolling_friction": {"ballast_ballast": 0.05, "ballast_wall": 0.15}}
+runs, walls, models = t2.load_runs(out, table3)
 rows = {r["d"]: r for r in t2.analyse(runs, paper)}
 check(len(walls) == 15, f"15 runs read, got {len(walls)}")
 
@@ -81,7 +84,10 @@ doc, toml = os.path.join(work, "doc"), os.path.join(work, "paper.toml")
 with open(toml, "w") as f:
     f.write("[group_pickup_water]\ndiameters_mm = [20, 50]\nexperiment_m_s = [0.65, 0.91]\n"
             "paper_simulation_m_s = [0.70, 0.97]\npaper_simulation_error_mean_pct = 5.61\n"
-            "paper_simulation_error_max_pct = 7.69\n")
+            "paper_simulation_error_max_pct = 7.69\n[ballast_working]\n"
+            "restitution = { ballast_ballast = 0.35, ballast_wall = 0.55 }\n"
+            "sliding_friction = { ballast_ballast = 1.0, ballast_wall = 0.5 }\n"
+            "rolling_friction = { ballast_ballast = 0.05, ballast_wall = 0.15 }\n")
 p = subprocess.run([sys.executable, tool, out, "--doc", doc, "--paper", toml], capture_output=True, text=True)
 check(p.returncode == 0 and os.path.getsize(doc + ".md") > 0 and os.path.getsize(os.path.join(doc, "residual.png")) > 0,
       f"tool run: {p.returncode} {p.stderr[-300:]}")
