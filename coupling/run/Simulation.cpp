@@ -176,19 +176,30 @@ void Simulation::applyInlet() {
   fluid_->setInletVelocity({0.0, 0.0, u});
 }
 
-void Simulation::sample() {
+// The mass the next streaming moves across the face between the first two interior planes and
+// across the face between the last two (global z, z + 1; summed from the block that holds both).
+std::array<double, 2> Simulation::faceFluxes() const {
   const auto& units = derived_.units;
   const auto& b = fluid_->block();
   const double toKgS = units.rho * units.dx * units.dx * units.dx / units.dt;  // lattice mass flux -> kg/s
-  const auto stats = lbm::fluidStatistics(*fluid_);
-  // The flux across the first and the last face between interior planes (global z, z + 1), from
-  // the block that holds both planes.
   auto fluxZ = [&](int zGlobal) {
     const int z = zGlobal - b.origin[2];
     return sumOverBlocks(z >= 0 && z + 1 < b.size[2] ? fluid_->massFluxZ(z) : 0.0) * toKgS;
   };
-  std::vector<double> row = {double(fluid_->steps()), time(), scene_.inlet(time()), fluxZ(0),
-                             fluxZ(derived_.cells[2] - 2),
+  return {fluxZ(0), fluxZ(derived_.cells[2] - 2)};
+}
+
+void Simulation::sample() {
+  const auto& units = derived_.units;
+  const auto stats = lbm::fluidStatistics(*fluid_);
+  // The flux columns are the mean of two consecutive steps. Where tau is close to 1/2 one step's
+  // face flux carries the lattice's odd-even mode, alternating in sign from step to step and from
+  // face to face: in the clear 2 m water pipe (k-epsilon, 15 mm cells, tau 0.500012) the last face
+  // read 30.73 and 32.10 kg/s on two consecutive steps for 31.42 kg/s in, and their mean 31.415
+  // (tests/lbm/test_inlet_flux.cpp). One step alone had mass_flux_mismatch read 3.4 % at steady state.
+  const std::array<double, 2> now = faceFluxes();
+  const double in = 0.5 * (fluxBeforeSample_[0] + now[0]), out = 0.5 * (fluxBeforeSample_[1] + now[1]);
+  std::vector<double> row = {double(fluid_->steps()), time(), scene_.inlet(time()), in, out,
                              sumOverBlocks(fluid_->totalMass()) * units.rho * std::pow(units.dx, 3),
                              units.velocityToSI(maxOverBlocks(stats.maxSpeed)), sumOverBlocks(double(stats.atFloor)),
                              sumOverBlocks(double(stats.atCap))};
@@ -513,6 +524,7 @@ RunResult Simulation::run() {
       // Steps whose end is sampled or written keep the populations they collide (Fluid::cell).
       const std::int64_t next = fluid_->steps() + 1;
       if (sampled(next) || framed(next)) fluid_->observeNextStep();
+      if (sampled(next)) fluxBeforeSample_ = faceFluxes();  // from the populations, so a restart has it too
       const auto t0 = Clock::now();
       if (coupling_) coupling_->step();
       else if (resolved_) resolved_->step();

@@ -61,6 +61,7 @@ class Simulation {
  private:
   double time() const { return double(fluid_->steps()) * derived_.units.dt; }
   void applyInlet();
+  std::array<double, 2> faceFluxes() const;  // kg/s across the first and the last interior face
   void sample();
   void writeVtk();
   void writeCheckpoint();
@@ -95,6 +96,7 @@ class Simulation {
   std::size_t fluidCells_ = 0;
   double stepSeconds_ = 0.0;
   std::int64_t stepsThisRun_ = 0;
+  std::array<double, 2> fluxBeforeSample_{0.0, 0.0};  // faceFluxes() one step before the sample
   std::int64_t seriesInterval_ = 1, vtkInterval_ = 0, checkpointInterval_ = 0;  // steps; 0 = never
   std::chrono::steady_clock::time_point start_, lastProgress_, lastFlush_;
   std::int64_t lastCheckpointStep_ = -1;

@@ -6,6 +6,7 @@ ballast_test(coupling_tests LABEL unit LIBS ballast_coupling SOURCES
   run/test_restart.cpp
   run/test_instability.cpp
   run/test_hydrostatic.cpp
+  run/test_series_flux.cpp
   run/test_stone_scene.cpp
   run/test_sweep.cpp
   analysis/test_pickup.cpp
