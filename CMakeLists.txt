@@ -13,6 +13,9 @@ option(BALLAST_SANITIZE "Build with AddressSanitizer + UndefinedBehaviorSanitize
 option(BALLAST_TSAN "Build with ThreadSanitizer (clang + libomp + Archer: tools/tsan.sh)" OFF)
 option(BALLAST_TESTS "Build the test suite" ON)
 option(BALLAST_BENCH "Build the benchmarks" ON)
+# Off only in the sanitizer pass of tools/test.sh: the two float kernel instances are 40 % of that
+# build, and their code is the double instances' templates with another storage type.
+option(BALLAST_SINGLE_PRECISION "Compile the single-precision storage kernels (lattice.precision = \"single\")" ON)
 # The MPI domain decomposition (lbm/parallel/, its tests and halo benchmark) is built where
 # Debian's OpenMPI is installed; the ballast executable itself never links MPI.
 set(BALLAST_MPI AUTO CACHE STRING "Build the MPI decomposition: AUTO (where found), ON or OFF")

@@ -8,9 +8,14 @@ add_library(ballast_lbm STATIC
   inlet/InletLaw.cpp
   io/FluidVtk.cpp
   instances/FluidD3Q19_double.cpp
-  instances/FluidD3Q19_float.cpp
-  instances/FluidD3Q27_double.cpp
-  instances/FluidD3Q27_float.cpp)
+  instances/FluidD3Q27_double.cpp)
+set(BALLAST_INSTANCES instances/FluidD3Q19_double.cpp instances/FluidD3Q27_double.cpp)
+if(BALLAST_SINGLE_PRECISION)
+  list(APPEND BALLAST_INSTANCES instances/FluidD3Q19_float.cpp instances/FluidD3Q27_float.cpp)
+  target_sources(ballast_lbm PRIVATE instances/FluidD3Q19_float.cpp instances/FluidD3Q27_float.cpp)
+endif()
+# Fluid.cpp: makeFluid refuses single precision in a build without it (singlePrecisionBuilt()).
+set_source_files_properties(Fluid.cpp PROPERTIES COMPILE_DEFINITIONS "BALLAST_SINGLE_PRECISION=$<BOOL:${BALLAST_SINGLE_PRECISION}>")
 target_include_directories(ballast_lbm PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(ballast_lbm PUBLIC OpenMP::OpenMP_CXX VTK::CommonDataModel VTK::CommonCore)
 # glibc's vector maths (the vectorised pow of lbm/rheology/PowerLawViscosity.h); in glibc's
@@ -20,8 +25,7 @@ if(BALLAST_LIBMVEC)
   target_link_libraries(ballast_lbm PUBLIC ${BALLAST_LIBMVEC})
 endif()
 # BALLAST_KERNEL_FLAGS (top-level CMakeLists.txt): no errno, no trapping maths for the kernels.
-set_source_files_properties(instances/FluidD3Q19_double.cpp instances/FluidD3Q19_float.cpp
-  instances/FluidD3Q27_double.cpp instances/FluidD3Q27_float.cpp PROPERTIES COMPILE_OPTIONS "${BALLAST_KERNEL_FLAGS}")
+set_source_files_properties(${BALLAST_INSTANCES} PROPERTIES COMPILE_OPTIONS "${BALLAST_KERNEL_FLAGS}")
 
 # ballast_lbm_mpi: the MPI halo of a Cartesian decomposition (lbm/parallel/MpiPlaneExchange.h).
 # Built only where MPI is found; ballast_lbm itself never needs MPI.

@@ -5,14 +5,25 @@
 namespace ballast::lbm {
 
 std::unique_ptr<Fluid> makeFluidD3Q19_double(const FluidModel&, const Geometry&, const Block&, const HaloPtr&);
-std::unique_ptr<Fluid> makeFluidD3Q19_float(const FluidModel&, const Geometry&, const Block&, const HaloPtr&);
 std::unique_ptr<Fluid> makeFluidD3Q27_double(const FluidModel&, const Geometry&, const Block&, const HaloPtr&);
+#if BALLAST_SINGLE_PRECISION
+std::unique_ptr<Fluid> makeFluidD3Q19_float(const FluidModel&, const Geometry&, const Block&, const HaloPtr&);
 std::unique_ptr<Fluid> makeFluidD3Q27_float(const FluidModel&, const Geometry&, const Block&, const HaloPtr&);
+#endif
+
+bool singlePrecisionBuilt() { return BALLAST_SINGLE_PRECISION; }
 
 std::unique_ptr<Fluid> makeFluid(const FluidModel& m, const Geometry& g, const Block& b, const HaloPtr& h) {
   const bool single = m.precision == Precision::Single;
-  if (m.lattice == LatticeKind::D3Q19) return single ? makeFluidD3Q19_float(m, g, b, h) : makeFluidD3Q19_double(m, g, b, h);
-  return single ? makeFluidD3Q27_float(m, g, b, h) : makeFluidD3Q27_double(m, g, b, h);
+  const bool q19 = m.lattice == LatticeKind::D3Q19;
+#if BALLAST_SINGLE_PRECISION
+  if (single) return q19 ? makeFluidD3Q19_float(m, g, b, h) : makeFluidD3Q27_float(m, g, b, h);
+#else
+  if (single)
+    throw std::invalid_argument("lattice.precision = \"single\": this build has no single-precision kernels "
+                                "(configured with -DBALLAST_SINGLE_PRECISION=OFF); allowed here: \"double\"");
+#endif
+  return q19 ? makeFluidD3Q19_double(m, g, b, h) : makeFluidD3Q27_double(m, g, b, h);
 }
 
 std::string FluidModel::describe() const {

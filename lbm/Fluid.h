@@ -194,4 +194,8 @@ class Fluid {
 std::unique_ptr<Fluid> makeFluid(const FluidModel& model, const Geometry& geometry, const Block& block,
                                  const HaloPtr& halo = nullptr);
 
+// Whether this build has the single-precision storage kernels (CMake BALLAST_SINGLE_PRECISION, on
+// by default); without them makeFluid refuses Precision::Single.
+bool singlePrecisionBuilt();
+
 }  // namespace ballast::lbm

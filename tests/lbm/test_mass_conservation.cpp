@@ -91,6 +91,7 @@ TEST(MassConservation, ClosedBoxStaircaseWalls) {
 }
 
 TEST(MassConservation, PeriodicBoxSinglePrecision) {
+  if (!singlePrecisionBuilt()) GTEST_SKIP() << "built with -DBALLAST_SINGLE_PRECISION=OFF (the sanitizer pass of tools/test.sh)";
   SingleThread one;
   FluidModel m = model(LatticeKind::D3Q19, CollisionKind::TRT);
   m.precision = Precision::Single;

@@ -152,6 +152,7 @@ TEST(InPlaceStreaming, PipeWithInletOutletBouzidiPowerLawLes) {
 }
 
 TEST(InPlaceStreaming, PeriodicPipeD3Q27StaircaseSinglePrecision) {
+  if (!singlePrecisionBuilt()) GTEST_SKIP() << "built with -DBALLAST_SINGLE_PRECISION=OFF (the sanitizer pass of tools/test.sh)";
   FluidModel m;
   m.lattice = LatticeKind::D3Q27, m.precision = Precision::Single, m.nu = 0.08, m.bodyForce = {0.0, 0.0, 1e-5};
   const Pipe pipe(11, 10, 4.6, true);

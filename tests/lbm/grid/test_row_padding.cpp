@@ -90,6 +90,7 @@ TEST(RowPadding, PeriodicFlowShiftedAlongXGivesTheShiftedResult) {
   slurry.powerLaw = true, slurry.powerLawK = 2.1e-5, slurry.powerLawN = 0.22, slurry.nuMin = 2.9e-5, slurry.nuMax = 0.029;
   slurry.les = true;
   for (const FluidModel& m : {trt, regularized, slurry, single}) {
+    if (m.precision == Precision::Single && !singlePrecisionBuilt()) continue;  // -DBALLAST_SINGLE_PRECISION=OFF
     // Single precision stores each population rounded to float: 1e-6 relative per step.
     const double tolerance = m.precision == Precision::Single ? 1e-6 : 1e-14;
     const Box box({nx, ny, nz}, {true, true, true});
