@@ -201,10 +201,10 @@ Scene readScene(CaseReader& r) {
   s.stones = readStones(r, s.domain);
   if (s.stones.enabled) {
     s.coupling = readCoupling(r);
-    if (s.stones.shapeFactor != 1.0 && (s.coupling.resolved || s.coupling.drag != "ganser"))
+    if (s.stones.shapeFactor != 1.0 && (s.coupling.resolved || (s.coupling.drag != "ganser" && s.coupling.drag != "gidaspow")))
       throw CaseError(r.source() + ": stones.shape_factor = " + std::to_string(s.stones.shapeFactor) +
-                      " acts only through coupling.drag = \"ganser\" (unresolved route; resolved stones are spheres): "
-                      "set that drag law or leave the shape factor at 1");
+                      " acts only through coupling.drag = \"ganser\" or \"gidaspow\" (unresolved route; resolved stones "
+                      "are spheres): set one of those drag laws or leave the shape factor at 1");
     if (s.coupling.turbulentDispersion && (s.coupling.resolved || s.rans.model == lbm::RansModel::None))
       throw CaseError(r.source() + ": coupling.turbulent_dispersion = true needs the unresolved route with rans.model = "
                       "\"k_epsilon\" or \"lam_bremhorst\" (its k and epsilon set the fluctuation): set one or switch it off");

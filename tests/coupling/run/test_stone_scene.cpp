@@ -144,6 +144,10 @@ TEST(StoneScene, RefusesBadStoneInputNamingTheKey) {
   EXPECT_NE(errorOf({"stones.sliding_friction=-0.1"}).find("stones.sliding_friction"), std::string::npos);
   EXPECT_NE(errorOf({"stones.wall_restitution=0"}).find("stones.wall_restitution"), std::string::npos);
   EXPECT_NE(errorOf({"stones.wall_rolling_friction=1.5"}).find("stones.wall_rolling_friction"), std::string::npos);
+  // The shape factor acts through the two laws that take it, and is refused with the others.
+  EXPECT_NE(errorOf({"stones.shape_factor=0.91"}).find("stones.shape_factor"), std::string::npos);
+  EXPECT_EQ(errorOf({"stones.shape_factor=0.91", "coupling.drag=\"gidaspow\""}), "");
+  EXPECT_EQ(errorOf({"stones.shape_factor=0.91", "coupling.drag=\"ganser\""}), "");
 }
 
 // The contact coefficients reach the DEM: Table 3 of the paper unless the case file says otherwise

@@ -86,6 +86,39 @@ TEST(Drag, GidaspowGivesErgunPressureDropInAFixedBed) {
   EXPECT_NEAR(gidaspowBeta(f, s) / (3 * M_PI * 1e-3 * 1e-3 * std::pow(0.95, -2.65)), 1.0, 1e-4);
 }
 
+// Non-spherical stones of sphericity psi = 0.91 (Table 1): Ergun with the surface-equivalent size
+// psi d in the dense branch (Bird, Stewart & Lightfoot 2002, Eq. 6.4-12); in the dilute branch
+// Wen & Yu's Cd scaled as Ganser's (1993): the Stokes limit the sphere's over K1 (Cd = 24 / (Re K1)),
+// the Newton regime 0.44 K2. K1 = (1/3 + 2/3 psi^-1/2)^-1, K2 = 10^(1.8148 (-log10 psi)^0.5743), Ganser 1993.
+TEST(Drag, GidaspowWithTheShapeFactor) {
+  const double psi = 0.91;
+  const ShapeFactors k = ganserShapeFactors(psi);
+  StoneKinematics s;
+  s.diameter_m = 0.03;
+  for (double eps : {0.4, 0.7}) {
+    LocalFluid f = water(0.2);
+    f.eps = eps;
+    const double F = gidaspowBeta(f, s, k, psi) * 0.2, Vb = M_PI / 6 * std::pow(0.03, 3), ds = psi * 0.03;
+    const double dpdz = (1 - eps) / Vb * F / eps, U = eps * 0.2;
+    const double ergun = 150e-3 * (1 - eps) * (1 - eps) * U / (std::pow(eps, 3) * ds * ds) +
+                         1.75 * 1000 * (1 - eps) * U * U / (std::pow(eps, 3) * ds);
+    EXPECT_NEAR(dpdz / ergun, 1.0, 1e-12) << eps;
+  }
+  LocalFluid f = water(1e-9);  // Re ~ 1e-6: Stokes
+  f.eps = 0.95;
+  s.diameter_m = 1e-3;
+  EXPECT_NEAR(gidaspowBeta(f, s, k, psi) / (3 * M_PI * 1e-3 * 1e-3 * std::pow(0.95, -2.65) / k.k1), 1.0, 1e-4);
+  f = water(2.0);  // Re = 0.95 * 1000 * 0.03 * 2 / 1e-3 = 57 000: Newton, Cd = 0.44 K2
+  f.eps = 0.95;
+  s.diameter_m = 0.03;
+  const double newton = 0.75 * 0.44 * k.k2 * 2.0 * 0.95 * 0.05 * 1000 * std::pow(0.95, -2.65) / 0.03 * (M_PI / 6 * 2.7e-5) / 0.05;
+  EXPECT_NEAR(gidaspowBeta(f, s, k, psi) / newton, 1.0, 1e-12);
+  EXPECT_NEAR(gidaspowBeta(f, s, k, psi) / gidaspowBeta(f, s), k.k2, 1e-12);  // 0.857 / 0.44 = 1.95
+  // Ganser's law at zero slip is its own Stokes limit (it read K1 times the sphere's until 2026-12-25).
+  s.diameter_m = 1e-3;
+  EXPECT_NEAR(ganserBeta(water(0.0), s, k) / ganserBeta(water(1e-9), s, k), 1.0, 1e-4);
+}
+
 TEST(Lift, RotationalDragStokesLimitAndMagnusDirection) {
   StoneKinematics s;
   s.diameter_m = 0.002;
