@@ -166,7 +166,9 @@ CouplingSettings readCoupling(CaseReader& r) {
   }
   c.drag = r.choice("coupling.drag", {"schiller_naumann", "ganser", "gidaspow", "table"}, "schiller_naumann");
   if (c.drag == "table") c.dragTablePath = r.path("coupling.drag_table_csv");
-  c.selfInducedCorrection = r.boolean("coupling.self_induced_correction", true);
+  // The dense-bed law is written for the mean interstitial velocity the sampling gives, so the
+  // correction (forces/SelfInducedVelocity.h) is for the single-stone laws only.
+  c.selfInducedCorrection = r.boolean("coupling.self_induced_correction", true) && c.drag != "gidaspow";
   c.buoyancy = r.boolean("coupling.buoyancy", true);
   c.convection = r.boolean("coupling.pressure_gradient_convection", true);
   c.saffman = r.boolean("coupling.saffman", true);

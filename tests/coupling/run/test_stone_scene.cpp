@@ -148,6 +148,9 @@ TEST(StoneScene, RefusesBadStoneInputNamingTheKey) {
   EXPECT_NE(errorOf({"stones.shape_factor=0.91"}).find("stones.shape_factor"), std::string::npos);
   EXPECT_EQ(errorOf({"stones.shape_factor=0.91", "coupling.drag=\"gidaspow\""}), "");
   EXPECT_EQ(errorOf({"stones.shape_factor=0.91", "coupling.drag=\"ganser\""}), "");
+  // The self-induced correction is for the single-stone laws; Gidaspow's runs (and ballast check) say so.
+  EXPECT_FALSE(stonePipe({"coupling.drag=\"gidaspow\""}).coupling.selfInducedCorrection);
+  EXPECT_TRUE(stonePipe({"coupling.drag=\"ganser\""}).coupling.selfInducedCorrection);
 }
 
 // The contact coefficients reach the DEM: Table 3 of the paper unless the case file says otherwise
