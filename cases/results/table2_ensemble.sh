@@ -11,13 +11,15 @@
 # checkpoint continues from it (ballast sweep). Then tools/report/table2_ensemble.py writes DOC.md and DOC.png.
 #   sh cases/results/table2_ensemble.sh [OUT] [DOC]     (defaults out/table2_ensemble, docs/table2_ensemble)
 # Environment: BALLAST (default ./build/ballast), SEEDS (default "1 2 3"), SIZES (default "20 30 40 50"),
-# SETS (more key=value overrides for every run, e.g. "stones.wall_sliding_friction=0.25").
+# SETS (more key=value overrides for every run, e.g. "stones.wall_sliding_friction=0.25"),
+# VELOCITIES (held velocities in m/s instead of the three per size below, e.g. "0.60 0.65 0.70").
 set -eu
 cd "$(dirname "$0")/../.."
 out=${1:-out/table2_ensemble}
 doc=${2:-docs/table2_ensemble}
 exe=${BALLAST:-./build/ballast}
 velocities() {
+  if [ -n "${VELOCITIES:-}" ]; then echo "$VELOCITIES"; return; fi  # the same held velocities for every size
   case $1 in
     20) echo "0.70 0.75 0.80" ;;    # experiment 0.65 m/s; the best pass 0.75
     30) echo "0.775 0.825 0.875" ;; # 0.77; 0.825
