@@ -29,8 +29,8 @@ if [ "${BALLAST_SKIP_SANITIZERS:-0}" != 1 ]; then
     -DBALLAST_SINGLE_PRECISION=OFF
   cmake --build build-asan -j"$jobs" --target unit_tests  # the validation executables are not run here
   phase "sanitizer build"
-  # Left out here, run in the Release pass: flows run for thousands of steps to a steady state, 45 %
-  # of this pass's time (2026-12-25: 330 of 716 s). Shorter tests take the same code paths under
+  # Left out here, run in the Release pass: flows run for thousands of steps to a steady state (on
+  # 2026-12-25 six of them took 276 of this pass's 716 s; SeriesFlux came later). Shorter tests take the same code paths under
   # the sanitizers: k-epsilon wall functions (InPlaceStreaming.PipeWithKEpsilonWallFunctions,
   # StoneScene.RestartWithKEpsilonContinuesBitForBit), WALE and Smagorinsky (Restart.ContinuesBitForBitWithWale,
   # MassConservation.PeriodicBoxForcingPowerLawLES), the slurry's floor and cap (PowerLawPipe.HalfIndex*,
