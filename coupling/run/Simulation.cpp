@@ -50,7 +50,6 @@ UnresolvedParams unresolvedParams(const Scene& s, const Derived& d) {
                   : s.coupling.drag == "ganser" ? DragLaw::Ganser
                                                 : DragLaw::SchillerNaumann;
   p.forces.shape = ganserShapeFactors(s.stones.shapeFactor);
-  p.forces.sphericity = s.stones.shapeFactor;
   if (p.forces.drag == DragLaw::Table)
     p.forces.table = std::make_shared<const DragTable>(
         DragTable::load(s.coupling.dragTablePath, s.fluid.powerLaw ? s.fluid.n : 1.0));

@@ -45,7 +45,7 @@ struct StoneSettings {
   bool enabled = false;                   // the section is present
   double diameter_m = 0.03;               // stones.diameter_m (one size)
   double density_kg_m3 = 2650.0;          // stones.density_kg_m3 (Table 3; Table 1: 2140)
-  double shapeFactor = 1.0;               // stones.shape_factor: sphericity [-] (Tables 1, 3: 0.91), coupling.drag = "ganser"
+  double shapeFactor = 1.0;               // stones.shape_factor: sphericity [-] (Tables 1, 3: 0.91), coupling.drag = "ganser" or "gidaspow"
   long count = 0;                         // stones.count, or
   double totalMass_kg = 0.0;              // stones.total_mass_kg (exactly one of the two)
   double screenHeight_m = 0.05;           // stones.screen_height_m above the inlet

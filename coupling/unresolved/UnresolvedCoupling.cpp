@@ -219,7 +219,7 @@ double UnresolvedCoupling::dragCoefficient(const LocalFluid& f, const StoneKinem
   Eigen::Vector3d sampled = f.velocity - s.velocity;
   if (!(sampled.norm() > 1e-12)) sampled = Eigen::Vector3d(0.0, 0.0, 1e-12);
   const DragLaw law = p_.forces.drag;
-  if (law == DragLaw::Gidaspow) return gidaspowBeta(atSlip(f, s, sampled), s, p_.forces.shape, p_.forces.sphericity);
+  if (law == DragLaw::Gidaspow) return gidaspowBeta(atSlip(f, s, sampled), s, p_.forces.shape);
   // A single-particle law (Eq. 7, Eq. 7 with shape factors, or the resolved table), with or without
   // the self-induced correction.
   auto single = [&](const LocalFluid& g) {

@@ -46,7 +46,6 @@ struct UnresolvedForces {
   DragLaw drag = DragLaw::SchillerNaumann;
   std::shared_ptr<const DragTable> table;  // DragLaw::Table
   ShapeFactors shape;                      // DragLaw::Ganser and ::Gidaspow (forces/Drag.h, from the sphericity)
-  double sphericity = 1.0;                 // DragLaw::Gidaspow: Ergun with psi d (forces/Drag.h)
   // Schiller-Naumann with the undisturbed velocity (forces/SelfInducedVelocity.h); the dense-bed
   // law is written for the mean interstitial velocity, which is what the sampling gives.
   bool selfInducedCorrection = true;

@@ -35,10 +35,12 @@ inline double stoneReynolds(const LocalFluid& f, const StoneKinematics& s) {
 // collapses non-spherical data onto the sphere's; psi = 1 gives f itself.
 struct ShapeFactors {
   double k1 = 1.0, k2 = 1.0;
+  double sphericity = 1.0;  // psi itself: Ergun's surface-equivalent size psi d (gidaspowBeta)
 };
 inline ShapeFactors ganserShapeFactors(double sphericity) {
   if (!(sphericity < 1.0)) return {};
-  return {1.0 / (1.0 / 3.0 + 2.0 / 3.0 / std::sqrt(sphericity)), std::pow(10.0, 1.8148 * std::pow(-std::log10(sphericity), 0.5743))};
+  return {1.0 / (1.0 / 3.0 + 2.0 / 3.0 / std::sqrt(sphericity)), std::pow(10.0, 1.8148 * std::pow(-std::log10(sphericity), 0.5743)),
+          sphericity};
 }
 // Eq. 7 as Ganser's f: Cd = K2 Cd_Eq7(Re K1 K2), Re of the equal-volume sphere (Eq. 8).
 inline double shapeDragCoefficient(double re, const ShapeFactors& k) {
@@ -66,13 +68,12 @@ inline double schillerNaumannBeta(const LocalFluid& f, const StoneKinematics& s)
 // Ergun with the surface-equivalent size psi d (Ergun 1952; Bird, Stewart & Lightfoot 2002, Eq.
 // 6.4-12), Wen & Yu's Cd scaled as Ganser's (Cd = K2 Cd(Re K1 K2), shapeDragCoefficient); psi = 1
 // and K1 = K2 = 1 give the spheres' law.
-inline double gidaspowBeta(const LocalFluid& f, const StoneKinematics& s, const ShapeFactors& k = {},
-                           double sphericity = 1.0) {
+inline double gidaspowBeta(const LocalFluid& f, const StoneKinematics& s, const ShapeFactors& k = {}) {
   const double e = std::clamp(f.eps, 1e-3, 1.0 - 1e-9), d = s.diameter_m, mu = f.viscosity_Pa_s;
   const double ur = (f.velocity - s.velocity).norm();
   double betaBed;
   if (e <= 0.8) {
-    const double ds = sphericity * d;
+    const double ds = k.sphericity * d;
     betaBed = 150.0 * (1 - e) * (1 - e) * mu / (e * ds * ds) + 1.75 * (1 - e) * f.density_kg_m3 * ur / ds;
   } else {
     const double re = stoneReynolds(f, s) * k.k1 * k.k2;

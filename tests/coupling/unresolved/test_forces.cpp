@@ -98,7 +98,7 @@ TEST(Drag, GidaspowWithTheShapeFactor) {
   for (double eps : {0.4, 0.7}) {
     LocalFluid f = water(0.2);
     f.eps = eps;
-    const double F = gidaspowBeta(f, s, k, psi) * 0.2, Vb = M_PI / 6 * std::pow(0.03, 3), ds = psi * 0.03;
+    const double F = gidaspowBeta(f, s, k) * 0.2, Vb = M_PI / 6 * std::pow(0.03, 3), ds = psi * 0.03;
     const double dpdz = (1 - eps) / Vb * F / eps, U = eps * 0.2;
     const double ergun = 150e-3 * (1 - eps) * (1 - eps) * U / (std::pow(eps, 3) * ds * ds) +
                          1.75 * 1000 * (1 - eps) * U * U / (std::pow(eps, 3) * ds);
@@ -107,13 +107,13 @@ TEST(Drag, GidaspowWithTheShapeFactor) {
   LocalFluid f = water(1e-9);  // Re ~ 1e-6: Stokes
   f.eps = 0.95;
   s.diameter_m = 1e-3;
-  EXPECT_NEAR(gidaspowBeta(f, s, k, psi) / (3 * M_PI * 1e-3 * 1e-3 * std::pow(0.95, -2.65) / k.k1), 1.0, 1e-4);
+  EXPECT_NEAR(gidaspowBeta(f, s, k) / (3 * M_PI * 1e-3 * 1e-3 * std::pow(0.95, -2.65) / k.k1), 1.0, 1e-4);
   f = water(2.0);  // Re = 0.95 * 1000 * 0.03 * 2 / 1e-3 = 57 000: Newton, Cd = 0.44 K2
   f.eps = 0.95;
   s.diameter_m = 0.03;
   const double newton = 0.75 * 0.44 * k.k2 * 2.0 * 0.95 * 0.05 * 1000 * std::pow(0.95, -2.65) / 0.03 * (M_PI / 6 * 2.7e-5) / 0.05;
-  EXPECT_NEAR(gidaspowBeta(f, s, k, psi) / newton, 1.0, 1e-12);
-  EXPECT_NEAR(gidaspowBeta(f, s, k, psi) / gidaspowBeta(f, s), k.k2, 1e-12);  // 0.857 / 0.44 = 1.95
+  EXPECT_NEAR(gidaspowBeta(f, s, k) / newton, 1.0, 1e-12);
+  EXPECT_NEAR(gidaspowBeta(f, s, k) / gidaspowBeta(f, s), k.k2, 1e-12);  // 0.857 / 0.44 = 1.95
   // Ganser's law at zero slip is its own Stokes limit (it read K1 times the sphere's until 2026-12-25).
   s.diameter_m = 1e-3;
   EXPECT_NEAR(ganserBeta(water(0.0), s, k) / ganserBeta(water(1e-9), s, k), 1.0, 1e-4);
