@@ -6,14 +6,13 @@ add_library(ballast_lbm STATIC
   turbulence/WaleClosure.cpp
   geometry/Voxelize.cpp
   inlet/InletLaw.cpp
-  io/FluidVtk.cpp
-  instances/FluidD3Q19_double.cpp
-  instances/FluidD3Q27_double.cpp)
+  io/FluidVtk.cpp)
+# The kernel instances (lbm/instances/): one per lattice and storage precision.
 set(BALLAST_INSTANCES instances/FluidD3Q19_double.cpp instances/FluidD3Q27_double.cpp)
 if(BALLAST_SINGLE_PRECISION)
   list(APPEND BALLAST_INSTANCES instances/FluidD3Q19_float.cpp instances/FluidD3Q27_float.cpp)
-  target_sources(ballast_lbm PRIVATE instances/FluidD3Q19_float.cpp instances/FluidD3Q27_float.cpp)
 endif()
+target_sources(ballast_lbm PRIVATE ${BALLAST_INSTANCES})
 # Fluid.cpp: makeFluid refuses single precision in a build without it (singlePrecisionBuilt()).
 set_source_files_properties(Fluid.cpp PROPERTIES COMPILE_DEFINITIONS "BALLAST_SINGLE_PRECISION=$<BOOL:${BALLAST_SINGLE_PRECISION}>")
 target_include_directories(ballast_lbm PUBLIC ${PROJECT_SOURCE_DIR})
