@@ -85,6 +85,11 @@ def mean_std(xs):
     return m, s
 
 
+def spread(x):
+    """A standard deviation or error for the tables; one seed has none (–)."""
+    return "–" if math.isnan(x) else f"{x:.3f}"
+
+
 def analyse(runs, paper):
     exp = dict(zip(paper["diameters_mm"], paper["experiment_m_s"]))
     sim = dict(zip(paper["diameters_mm"], paper["paper_simulation_m_s"]))
@@ -138,7 +143,7 @@ def markdown(rows, walls, models, out, paper, image):
             have = [v for v in vals if v is not None]
             m, sd = mean_std(have)
             L.append(f"| {u:.3f} | " + " | ".join("–" if v is None else f"{v:.3f}" for v in vals)
-                     + f" | {m:.3f} | {sd:.3f} |")
+                     + f" | {m:.3f} | {spread(sd)} |")
         L += ["", "| seed | protocol | crossing |", "|---:|---:|---:|"]
         for s in row["seeds"]:
             p = row["protocol"][s]
@@ -151,7 +156,7 @@ def markdown(rows, walls, models, out, paper, image):
     for row in rows:
         prot = ", ".join("–" if row["protocol"][s] is None else f"{row['protocol'][s]:.3f}" for s in row["seeds"])
         if "pickup" in row:
-            pick = f"{row['pickup']:.3f} ± {row['se']:.3f} ({row['sd']:.3f})"
+            pick = f"{row['pickup']:.3f} ± {spread(row['se'])} ({spread(row['sd'])})"
         else:
             pick = "not bracketed by every seed"
         err = f"{row['error']:+.1f} %" if "error" in row else "–"
