@@ -32,11 +32,11 @@ std::string FluidModel::describe() const {
   s += precision == Precision::Double ? " double" : " single";
   s += powerLaw ? ", power-law viscosity" : ", Newtonian";
   if (les) s += lesModel == LesModel::Wale ? " + WALE LES" : " + Smagorinsky LES";
-  if (rans.model == RansModel::KEpsilon) s += " + k-epsilon (log-law wall functions on halfway bounce-back walls)";
+  if (rans.model == RansModel::KEpsilon) s += " + k-epsilon (log-law wall functions)";
   if (rans.model == RansModel::LamBremhorst) s += " + low-Re k-epsilon (Lam-Bremhorst)";
   if (volumeAveraged) s += ", volume-averaged (void fraction, momentum and mass sources)";
   else if (bodyForce[0] != 0.0 || bodyForce[1] != 0.0 || bodyForce[2] != 0.0) s += ", uniform Guo forcing";
-  if (rans.model != RansModel::KEpsilon) s += wallScheme == WallScheme::Bouzidi ? ", Bouzidi curved walls" : ", staircase walls";
+  s += wallScheme == WallScheme::Bouzidi ? ", Bouzidi curved walls" : ", staircase walls";
   if (absorbingOutlet) s += ", absorbing outlet";
   return s;
 }

@@ -53,7 +53,7 @@ class FluidImpl final : public Fluid {
     }
     if constexpr (withEddyField) {
       if (m.rans.model != RansModel::None) {
-        auto rans = std::make_unique<KEpsilonTransport>(b, links_, L::c, L::w, g, m.rans);
+        auto rans = std::make_unique<KEpsilonTransport>(b, links_, L::c, L::w, g, m.rans, m.wallScheme);
         if constexpr (Relaxation::needsState)
           rans->setViscosityLaw([v = kernel_.relaxation.viscosity](double sigma) { return v.nuAtStress(sigma); });
         if constexpr (volumeAveraged) rans->setVoidFraction(eps_.data());
@@ -100,11 +100,8 @@ class FluidImpl final : public Fluid {
   void step() override {
     const View& in = current();
     exchangePopulations(block_, *halo_, in, haloBuffers_);
-    if (eddy_)
-      applyNoSlipWall(block_, flags_, links_.wall, eddy_->wallScheme(model_.wallScheme), in, wallLost_,
-                      eddy_->linkWallVelocity());
-    else
-      applyNoSlipWall(block_, flags_, links_.wall, model_.wallScheme, in, wallLost_);
+    applyNoSlipWall(block_, flags_, links_.wall, model_.wallScheme, in, wallLost_,
+                    eddy_ ? eddy_->linkWallVelocity() : nullptr);
     applyVelocityInlet(links_.inlet, inlet_.data(), model_.rhoInlet, in);
     applyPressureOutlet(links_.outlet, outletDensity(in), in);
     if (hook_) hook_(*this);

@@ -28,9 +28,8 @@ class EddyViscosityField {
   virtual double* shearRate() = 0;       // sqrt(2 S:S); null where the field does not need it
   virtual double* nuMolecular() = 0;     // apparent viscosity without nu_t; null with shearRate()
 
-  // Wall velocity per wall link (null: the walls are at rest) and the scheme the walls then use.
+  // Wall velocity per wall link (null: the walls are at rest).
   virtual const std::array<double, 3>* linkWallVelocity() const { return nullptr; }
-  virtual WallScheme wallScheme(WallScheme requested) const { return requested; }
   // The per-cell state a checkpoint keeps.
   virtual std::vector<std::vector<double>*> state() = 0;
 };

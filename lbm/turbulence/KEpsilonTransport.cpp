@@ -23,8 +23,8 @@ int axisSlot(const int c[3]) {
 }  // namespace
 
 KEpsilonTransport::KEpsilonTransport(const Block& b, const BoundaryLinks& links, const int (*c)[3], const double* wq,
-                                     const Geometry& g, const RansSettings& s)
-    : block_(b), settings_(s) {
+                                     const Geometry& g, const RansSettings& s, WallScheme scheme)
+    : block_(b), settings_(s), scheme_(scheme) {
   const std::size_t n = b.cellCount();
   for (auto* f : {&k_, &eps_, &nuT_, &kNew_, &epsNew_, &g_, &nuMol_, &wallY_}) f->assign(n, 0.0);
   for (auto& f : u_) f.assign(n, 0.0);
@@ -254,12 +254,14 @@ std::array<double, 3> KEpsilonTransport::tangentialVelocity(const WallCell& w, d
   return ut;
 }
 
-// Slip velocity of the standard model's wall links. They are halfway bounce-back links (the wall
-// function replaces the resolution of the wall layer; the curved wall enters through y and n):
-// the wall moves tangentially at u_s = u_t - tau_w (1/2) / ((nu + nu_t) |n|_1), so that the shear
-// (nu + nu_t)(u_t - u_s) / (1/2) each lattice face carries between the wall and the cell centre,
-// summed over the |n|_1 faces a staircase has per unit of true wall area, is the log-law wall
-// shear tau_w at yLaw (docs/turbulence.md). Checked: plane channel, pipe (tests/lbm/turbulence/).
+// Slip velocity of the standard model's wall links: the wall moves tangentially at
+// u_s = u_t - tau_w d / (nu + nu_t), so that the shear (nu + nu_t)(u_t - u_s) / d the lattice
+// carries between the wall and the cell centre is the log-law wall shear tau_w at yLaw
+// (docs/turbulence.md). d: the distance over which the links see that velocity difference.
+//   Bouzidi links put the wall where it is: d = y, the cell centre's true wall distance.
+//   Halfway links put it half a link out on every staircase face: d = (1/2) / |n|_1, as a
+//   staircase has |n|_1 faces per unit of true wall area.
+// Checked: plane channel, pipe, both schemes (tests/lbm/turbulence/test_turbulent_pipe.cpp).
 void KEpsilonTransport::wallFunction() {
   const KEpsilonConstants& c = settings_.c;
   std::vector<std::array<double, 3>> slip(wallCells_.size(), {0.0, 0.0, 0.0});
@@ -273,8 +275,8 @@ void KEpsilonTransport::wallFunction() {
     const WallShear ws = wallShear(mag, k_[i], wc.yLaw, nu, c);
     yStarSum += ws.yStar;
     if (mag <= 1e-14) continue;
-    const double manhattan = std::abs(wc.n[0]) + std::abs(wc.n[1]) + std::abs(wc.n[2]);
-    const double us = std::clamp(mag - ws.tauOverRho * halfLink / (manhattan * (nuMol_[i] + nuT_[i])), 0.0, mag);
+    const double d = scheme_ == WallScheme::Bouzidi ? wc.y : halfLink / (std::abs(wc.n[0]) + std::abs(wc.n[1]) + std::abs(wc.n[2]));
+    const double us = std::clamp(mag - ws.tauOverRho * d / (nuMol_[i] + nuT_[i]), 0.0, mag);
     // u_t, u_s and the log law are interstitial; the lattice carries the superficial velocity eps u
     // (Guo & Zhao 2002), so its wall moves at eps u_s. Moved at u_s, a cell with stones was driven
     // towards u / eps, then u / eps^2, ...: the water groups blew up at the wall (docs/unresolved.md).

@@ -56,9 +56,10 @@ struct RansStatistics {
 
 class KEpsilonTransport final : public EddyViscosityField {
  public:
-  // c, w: the velocity set's directions and weights (WallLink::q indexes them).
+  // c, w: the velocity set's directions and weights (WallLink::q indexes them); scheme: the wall
+  // links' bounce-back, which sets where the wall function's slip acts (wallFunction).
   KEpsilonTransport(const Block& b, const BoundaryLinks& links, const int (*c)[3], const double* w, const Geometry& g,
-                    const RansSettings& s);
+                    const RansSettings& s, WallScheme scheme);
 
   // The molecular viscosity at a given stress / density (the fluid's rheology with its floor and
   // cap, e.g. PowerLawViscosity::nuAtStress). The wall function evaluates the viscosity at the
@@ -87,15 +88,11 @@ class KEpsilonTransport final : public EddyViscosityField {
   const std::vector<double>& nuT() const { return nuT_; }
 
   // Wall velocity (lattice units) of each wall link, in the order of BoundaryLinks::wall; null
-  // unless the standard model's wall function is on: its links are then halfway bounce-back
-  // (WallScheme::Staircase) whatever the scene's wall scheme (wallScheme()).
+  // unless the standard model's wall function is on. The links keep the scene's wall scheme.
   const std::array<double, 3>* linkWallVelocity() const override {
     static_assert(sizeof(std::array<double, 3>) == 3 * sizeof(double));
     return settings_.model == RansModel::KEpsilon ? reinterpret_cast<const std::array<double, 3>*>(linkSlip_.data())
                                                   : nullptr;
-  }
-  WallScheme wallScheme(WallScheme requested) const override {
-    return settings_.model == RansModel::KEpsilon ? WallScheme::Staircase : requested;
   }
   const RansStatistics& statistics() const { return stats_; }
   const RansSettings& settings() const { return settings_; }
@@ -128,6 +125,7 @@ class KEpsilonTransport final : public EddyViscosityField {
 
   Block block_;
   RansSettings settings_;
+  WallScheme scheme_;
   std::vector<double> k_, eps_, nuT_, kNew_, epsNew_, u_[3], g_, nuMol_, wallY_;
   std::vector<double> e_;  // the fluid fraction of this update, with ghosts (volume-averaged fluid)
   HaloBuffers haloBuffers_;

@@ -56,8 +56,8 @@ void expectFluxIsUTimesPipeArea(const Case& c) {
   for (int s = 0, n = c.kEpsilon ? 9000 : 3000; s < n; ++s) fluid->step();
   const double expected = U * std::numbers::pi * c.radius * c.radius;
   // The flux of one step carries a period-2 oscillation where tau is close to 1/2 (the k-epsilon
-  // case: tau = 0.500013; the odd-even mode of the lattice is barely damped there): +-0.2 % at
-  // plane 4 growing to +-0.55 % at plane 20, alternating sign every step, while each plane's mass
+  // case on halfway links: tau = 0.500013; the odd-even mode of the lattice is barely damped there,
+  // docs/unresolved.md): +-0.2 % at plane 4 growing to +-0.55 % at plane 20, alternating sign every step, while each plane's mass
   // balance (mass change = flux in - flux out) holds to round-off and the moving wall-function
   // wall adds no mass to any cell (2026-12-17). One step alone read 0.99795, 0.99600, 0.99445 and
   // looked like a sink at the wall; the mean of two consecutive steps is 1.000000 at all three.
@@ -93,8 +93,10 @@ TEST(InletFlux, DevelopedProfileStaircaseWallsAndD3Q27) {
 
 // The k-epsilon wall function moves the wall at the log-law slip velocity: the cell-centre flux
 // estimate used before counted that wall momentum and read +2 to +5 % here (+6 % in the water
-// group runs); counted link by link, as the mean of two steps (above), the pipe carries U pi R^2.
+// group runs); counted link by link, as the mean of two steps (above), the pipe carries U pi R^2,
+// with the slip on either wall scheme.
 TEST(InletFlux, KEpsilonWallFunctions) {
   expectFluxIsUTimesPipeArea({LatticeKind::D3Q19, WallScheme::Bouzidi, InletProfile::Plug, 0.1 / 0.015, true});
+  expectFluxIsUTimesPipeArea({LatticeKind::D3Q19, WallScheme::Staircase, InletProfile::Plug, 0.1 / 0.015, true});
 }
 

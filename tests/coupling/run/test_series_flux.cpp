@@ -1,7 +1,8 @@
 // The series' mass flux columns in a steady k-epsilon water pipe. Reference: mass conservation; in a
 // steady flow every face carries the inflow. The scene is the water group's pipe section
 // (cases/unresolved/water_group_table2.toml: 15 mm cells, regularized, k-epsilon, tau 0.500012)
-// without stones. One step's face flux there carries the lattice's odd-even mode, alternating in
+// without stones, on halfway (staircase) links. One step's face flux there carries the lattice's
+// odd-even mode (docs/unresolved.md; Bouzidi links do not carry it), alternating in
 // sign from step to step and from face to face (tests/lbm/test_inlet_flux.cpp), so the series
 // reports the mean of two consecutive steps. Measured (2026-12-25): in 11.30973 kg/s, the last face
 // 11.30973 over two steps and 10.55000 on one step alone (-6.7 %). Tolerance 2e-3 of the inflow:
@@ -33,6 +34,7 @@ rheology = "newtonian"
 viscosity_Pa_s = 0.001
 [domain]
 shape = "pipe"
+wall = "staircase"
 pipe_diameter_m = 0.12
 height_m = 0.6
 [inlet]

@@ -55,7 +55,7 @@ struct TransportBox {
   TransportBox(E fraction, U velocity, K k0, bool averaged) : e(b.cellCount(), 1.0) {
     RansSettings s;
     s.model = RansModel::KEpsilon, s.nuTMax = 0.02;
-    t = std::make_unique<KEpsilonTransport>(b, links, D3Q19::c, D3Q19::w, box, s);
+    t = std::make_unique<KEpsilonTransport>(b, links, D3Q19::c, D3Q19::w, box, s, WallScheme::Staircase);  // periodic: no wall links
     t->initialize(0.0);
     const auto state = t->state();
     for (int z = 0; z < b.size[2]; ++z)
