@@ -24,7 +24,7 @@ int axisSlot(const int c[3]) {
 
 KEpsilonTransport::KEpsilonTransport(const Block& b, const BoundaryLinks& links, const int (*c)[3], const double* wq,
                                      const Geometry& g, const RansSettings& s, WallScheme scheme)
-    : block_(b), settings_(s), scheme_(scheme) {
+    : block_(b), settings_(s) {
   const std::size_t n = b.cellCount();
   for (auto* f : {&k_, &eps_, &nuT_, &kNew_, &epsNew_, &g_, &nuMol_, &wallY_}) f->assign(n, 0.0);
   for (auto& f : u_) f.assign(n, 0.0);
@@ -44,7 +44,7 @@ KEpsilonTransport::KEpsilonTransport(const Block& b, const BoundaryLinks& links,
     if (wallCellOf_[l.cell] < 0) {
       const auto p = centre(l.cell);
       const double y = std::max(wallY_[l.cell], 1e-3);
-      WallCell w{l.cell, y, std::max(y, minimumLawDistance), {0, 0, 0}, {0, 0, 0}, {0, 0, 0, 0, 0, 0}};
+      WallCell w{l.cell, y, std::max(y, minimumLawDistance), {0, 0, 0}, {0, 0, 0}, {0, 0, 0, 0, 0, 0}, 0.0};
       double norm = 0.0;
       for (int a = 0; a < 3; ++a) {
         auto lo = p, hi = p;
@@ -53,6 +53,7 @@ KEpsilonTransport::KEpsilonTransport(const Block& b, const BoundaryLinks& links,
         norm += w.n[a] * w.n[a];
       }
       for (double& x : w.n) x = norm > 0 ? x / std::sqrt(norm) : 0.0;
+      w.slipDistance = scheme == WallScheme::Bouzidi ? w.y : halfLink / (std::abs(w.n[0]) + std::abs(w.n[1]) + std::abs(w.n[2]));
       wallCellOf_[l.cell] = std::int32_t(wallCells_.size());
       wallCells_.push_back(w);
     }
@@ -275,8 +276,7 @@ void KEpsilonTransport::wallFunction() {
     const WallShear ws = wallShear(mag, k_[i], wc.yLaw, nu, c);
     yStarSum += ws.yStar;
     if (mag <= 1e-14) continue;
-    const double d = scheme_ == WallScheme::Bouzidi ? wc.y : halfLink / (std::abs(wc.n[0]) + std::abs(wc.n[1]) + std::abs(wc.n[2]));
-    const double us = std::clamp(mag - ws.tauOverRho * d / (nuMol_[i] + nuT_[i]), 0.0, mag);
+    const double us = std::clamp(mag - ws.tauOverRho * wc.slipDistance / (nuMol_[i] + nuT_[i]), 0.0, mag);
     // u_t, u_s and the log law are interstitial; the lattice carries the superficial velocity eps u
     // (Guo & Zhao 2002), so its wall moves at eps u_s. Moved at u_s, a cell with stones was driven
     // towards u / eps, then u / eps^2, ...: the water groups blew up at the wall (docs/unresolved.md).

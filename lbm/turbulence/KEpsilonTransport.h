@@ -109,6 +109,7 @@ class KEpsilonTransport final : public EddyViscosityField {
     std::array<double, 3> n;    // unit normal into the fluid (geometry)
     std::array<double, 3> m;    // unit sum of w_q c_q over the cell's wall links (lattice normal, into the wall)
     std::array<double, 6> axisDelta;  // wall distance along -x, +x, -y, +y, -z, +z (0: no wall there)
+    double slipDistance;        // d of wallFunction, fixed by the wall links' scheme
   };
   // A cell centre closer to the wall than this still carries the velocity of the first half cell
   // (the grid cannot resolve the layer in between): its log law is evaluated here instead.
@@ -125,7 +126,6 @@ class KEpsilonTransport final : public EddyViscosityField {
 
   Block block_;
   RansSettings settings_;
-  WallScheme scheme_;
   std::vector<double> k_, eps_, nuT_, kNew_, epsNew_, u_[3], g_, nuMol_, wallY_;
   std::vector<double> e_;  // the fluid fraction of this update, with ghosts (volume-averaged fluid)
   HaloBuffers haloBuffers_;

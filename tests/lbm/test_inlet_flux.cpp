@@ -72,8 +72,7 @@ void expectFluxIsUTimesPipeArea(const Case& c) {
     EXPECT_NEAR(ratio, 1.0, 5e-3) << "plane " << planes[k];
   }
   EXPECT_LT(hi - lo, 1e-3) << "not steady";
-  std::printf("%s, %s walls, %s, R = %.3f cells: flux / (U pi R^2) = %.5f .. %.5f\n", m.describe().c_str(),
-              c.wall == WallScheme::Bouzidi ? "Bouzidi" : "staircase",
+  std::printf("%s, %s, R = %.3f cells: flux / (U pi R^2) = %.5f .. %.5f\n", m.describe().c_str(),
               c.profile == InletProfile::Plug ? "plug" : "developed", c.radius, lo, hi);
 }
 

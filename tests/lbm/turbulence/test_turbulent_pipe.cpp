@@ -173,7 +173,7 @@ TEST_P(DodgeMetznerPipe, FrictionFactorWithinFifteenPercent) {
 
 // Dodge & Metzner's data cover n = 0.36-1; the slurry's n = 0.22 lies outside it. Bouzidi links at
 // n = 0.36 give +18.7 % (measured 2026-12-25), outside the 15 %: the most shear-thinning pipe is
-// checked on staircase links only (docs/turbulence.md, "Wall schemes").
+// checked on staircase links only (docs/turbulence.md, "Tests").
 INSTANTIATE_TEST_SUITE_P(StaircaseWalls, DodgeMetznerPipe,
                          ::testing::Combine(::testing::Values(0.36, 0.5, 0.7), ::testing::Values(WallScheme::Staircase)),
                          caseName<::testing::TestParamInfo<DodgeMetznerPipe::ParamType>>);
